@@ -1,0 +1,104 @@
+#include "ttethernet/core/frame_codec.h"
+
+#include <array>
+#include <cstring>
+
+namespace tte {
+namespace {
+
+constexpr std::array<std::uint32_t, 256> make_crc_table() {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+        std::uint32_t c = i;
+        for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+        t[i] = c;
+    }
+    return t;
+}
+constexpr auto crc_table = make_crc_table();
+
+void put16(std::uint8_t* p, std::uint16_t v) { p[0] = std::uint8_t(v >> 8); p[1] = std::uint8_t(v); }
+void put32(std::uint8_t* p, std::uint32_t v) { for (int i = 0; i < 4; ++i) p[i] = std::uint8_t(v >> (24 - 8 * i)); }
+void put64(std::uint8_t* p, std::uint64_t v) { for (int i = 0; i < 8; ++i) p[i] = std::uint8_t(v >> (56 - 8 * i)); }
+std::uint16_t get16(const std::uint8_t* p) { return std::uint16_t((p[0] << 8) | p[1]); }
+std::uint32_t get32(const std::uint8_t* p) {
+    std::uint32_t v = 0; for (int i = 0; i < 4; ++i) v = (v << 8) | p[i]; return v;
+}
+std::uint64_t get64(const std::uint8_t* p) {
+    std::uint64_t v = 0; for (int i = 0; i < 8; ++i) v = (v << 8) | p[i]; return v;
+}
+
+} // namespace
+
+std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) {
+    std::uint32_t c = 0xffffffffu;
+    for (std::size_t i = 0; i < n; ++i) c = crc_table[(c ^ data[i]) & 0xff] ^ (c >> 8);
+    return c ^ 0xffffffffu;
+}
+
+std::size_t encode_frame(const frame& f, std::uint8_t* out) {
+    const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
+    std::memset(out, 0, n);
+    std::memcpy(out, f.dst.bytes.data(), 6);
+    std::memcpy(out + 6, f.src.bytes.data(), 6);
+    put16(out + 12, f.ethertype);
+    std::uint8_t* p = out + eth_header_bytes;
+    if (f.cls == traffic_class::pcf) {
+        put32(p + 0, f.pcf.integration_cycle);
+        put32(p + 4, f.pcf.membership_new);
+        p[12] = f.pcf.sync_priority;
+        p[13] = f.pcf.sync_domain;
+        p[14] = static_cast<std::uint8_t>(f.pcf.type & 0x0f);
+        put64(p + 20, f.pcf.transparent_clock);
+    } else {
+        p[0] = 'T';
+        p[1] = 'S';
+        p[2] = 1;
+        p[3] = static_cast<std::uint8_t>(f.cls);
+        put16(p + 4, f.vl);
+        put32(p + 6, f.seq);
+        put64(p + 10, static_cast<std::uint64_t>(f.created));
+        const std::size_t room = n - eth_header_bytes - fcs_bytes - ttesim_header_bytes;
+        std::memcpy(p + ttesim_header_bytes, f.data.data(), f.data_len < room ? f.data_len : room);
+    }
+    const std::uint32_t fcs = crc32_ieee(out, n - fcs_bytes);
+    // The FCS goes out least significant byte first.
+    for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
+    return n;
+}
+
+std::optional<decoded_frame> decode_frame(const std::uint8_t* b, std::size_t n) {
+    if (n < eth_header_bytes + fcs_bytes) return std::nullopt;
+    decoded_frame d;
+    std::memcpy(d.dst.bytes.data(), b, 6);
+    std::memcpy(d.src.bytes.data(), b + 6, 6);
+    d.ethertype = get16(b + 12);
+    d.size = n;
+    std::uint32_t fcs = 0;
+    for (int i = 0; i < 4; ++i) fcs |= std::uint32_t(b[n - 4 + i]) << (8 * i);
+    d.fcs_ok = fcs == crc32_ieee(b, n - fcs_bytes);
+    const std::uint8_t* p = b + eth_header_bytes;
+    const std::size_t body = n - eth_header_bytes - fcs_bytes;
+    if (d.ethertype == ethertype_pcf) {
+        d.cls = traffic_class::pcf;
+        if (body >= pcf_body_bytes) {
+            pcf_fields f;
+            f.integration_cycle = get32(p);
+            f.membership_new = get32(p + 4);
+            f.sync_priority = p[12];
+            f.sync_domain = p[13];
+            f.type = p[14] & 0x0f;
+            f.transparent_clock = get64(p + 20);
+            d.pcf = f;
+        }
+    } else if (body >= ttesim_header_bytes && p[0] == 'T' && p[1] == 'S' && p[2] == 1 && p[3] <= 3) {
+        d.has_ttesim_header = true;
+        d.cls = static_cast<traffic_class>(p[3]);
+        d.vl = get16(p + 4);
+        d.seq = get32(p + 6);
+        d.created = static_cast<ps_t>(get64(p + 10));
+    }
+    return d;
+}
+
+} // namespace tte

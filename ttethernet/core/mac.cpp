@@ -1,0 +1,55 @@
+#include "ttethernet/core/mac.h"
+
+#include <cstdio>
+
+namespace tte {
+
+mac_address mac_address::from_u64(std::uint64_t v) {
+    mac_address m;
+    for (int i = 5; i >= 0; --i) {
+        m.bytes[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v & 0xff);
+        v >>= 8;
+    }
+    return m;
+}
+
+std::uint64_t mac_address::to_u64() const {
+    std::uint64_t v = 0;
+    for (auto b : bytes) v = (v << 8) | b;
+    return v;
+}
+
+mac_address mac_address::critical(std::uint32_t ct_marker, std::uint16_t ct_id) {
+    return from_u64((static_cast<std::uint64_t>(ct_marker) << 16) | ct_id);
+}
+
+std::uint32_t mac_address::marker_field() const { return static_cast<std::uint32_t>(to_u64() >> 16); }
+std::uint16_t mac_address::ct_id_field() const { return static_cast<std::uint16_t>(to_u64() & 0xffff); }
+
+std::string mac_address::to_string() const {
+    char buf[18];
+    std::snprintf(buf, sizeof buf, "%02X-%02X-%02X-%02X-%02X-%02X", bytes[0], bytes[1], bytes[2], bytes[3],
+                  bytes[4], bytes[5]);
+    return buf;
+}
+
+std::optional<mac_address> mac_address::parse(std::string_view text) {
+    if (text.size() != 17) return std::nullopt;
+    mac_address m;
+    for (std::size_t i = 0; i < 6; ++i) {
+        unsigned v = 0;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const char c = text[i * 3 + k];
+            v <<= 4;
+            if (c >= '0' && c <= '9') v |= static_cast<unsigned>(c - '0');
+            else if (c >= 'a' && c <= 'f') v |= static_cast<unsigned>(c - 'a' + 10);
+            else if (c >= 'A' && c <= 'F') v |= static_cast<unsigned>(c - 'A' + 10);
+            else return std::nullopt;
+        }
+        if (i < 5 && text[i * 3 + 2] != '-' && text[i * 3 + 2] != ':') return std::nullopt;
+        m.bytes[i] = static_cast<std::uint8_t>(v);
+    }
+    return m;
+}
+
+} // namespace tte

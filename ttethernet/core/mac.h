@@ -1,0 +1,42 @@
+#pragma once
+// 48-bit MAC addresses, and the critical-traffic split of the destination address
+// (as6802.md §1.1): bytes 0..3 = CT marker, bytes 4..5 = CT-ID, big-endian.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace tte {
+
+struct mac_address {
+    std::array<std::uint8_t, 6> bytes{};
+
+    static mac_address from_u64(std::uint64_t v);
+    std::uint64_t to_u64() const;
+    static mac_address critical(std::uint32_t ct_marker, std::uint16_t ct_id);
+    static mac_address broadcast() { return from_u64(0xffffffffffffULL); }
+
+    std::uint32_t marker_field() const;
+    std::uint16_t ct_id_field() const;
+    bool is_multicast() const { return (bytes[0] & 1) != 0; }
+
+    // "0A-00-00-00-00-01" (also accepts ':' separators when parsing).
+    std::string to_string() const;
+    static std::optional<mac_address> parse(std::string_view text);
+
+    friend bool operator==(const mac_address& a, const mac_address& b) { return a.bytes == b.bytes; }
+    friend bool operator!=(const mac_address& a, const mac_address& b) { return !(a == b); }
+    friend bool operator<(const mac_address& a, const mac_address& b) { return a.bytes < b.bytes; }
+};
+
+// CT classification rule of as6802.md §1.1.
+struct ct_filter {
+    std::uint32_t marker = 0;
+    std::uint32_t mask = 0xffffffff;
+    bool is_critical(const mac_address& dst) const {
+        return (dst.marker_field() & mask) == (marker & mask);
+    }
+};
+
+} // namespace tte

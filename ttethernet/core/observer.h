@@ -1,0 +1,77 @@
+#pragma once
+// Hooks through which the network model reports what happens (design.md: models never
+// write files). traces/ implements observers; with none attached a device pays one
+// pointer test per hook.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ttethernet/core/frame.h"
+
+namespace tte {
+
+enum class drop_reason : std::uint8_t {
+    unknown_ct_id,      // CT frame whose CT-ID has no configuration at this device
+    tt_outside_window,  // TT frame arrived outside its receive window
+    tt_duplicate,       // second TT frame of a VL within one period
+    rc_policing,        // RC gap since the last accepted frame < BAG - jitter
+    queue_full,         // egress queue at capacity
+    no_route,           // BE destination unknown and nowhere to flood
+    not_addressed,      // BE frame reached an end system it is not addressed to
+    count
+};
+const char* to_string(drop_reason r);
+
+// A port of a device, by index (device indices follow the scenario's device list).
+struct port_id {
+    std::uint16_t device = 0;
+    std::uint16_t port = 0;
+};
+
+class network_observer {
+  public:
+    virtual ~network_observer() = default;
+    // First bit leaves port `at` at first_bit; the last bit of the FCS at last_bit.
+    virtual void on_transmit(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) {}
+    // A transmission cut short at `when` (preemption); the peer never receives it.
+    virtual void on_abort(port_id at, const frame& f, ps_t first_bit, ps_t when) {}
+    // Last bit arrived at port `at`; the first bit arrived at first_bit.
+    virtual void on_receive(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) {}
+    virtual void on_drop(port_id at, const frame& f, drop_reason why, ps_t when) {}
+    // Frame handed to the host of end system `device` (after any receive window).
+    virtual void on_deliver(std::uint16_t device, const frame& f, ps_t when) {}
+};
+
+// Fans every hook out to several observers.
+class observer_hub final : public network_observer {
+  public:
+    void add(network_observer* o) { list_.push_back(o); }
+    bool empty() const { return list_.empty(); }
+    void on_transmit(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_transmit(at, f, a, b); }
+    void on_abort(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_abort(at, f, a, b); }
+    void on_receive(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_receive(at, f, a, b); }
+    void on_drop(port_id at, const frame& f, drop_reason r, ps_t t) override { for (auto* o : list_) o->on_drop(at, f, r, t); }
+    void on_deliver(std::uint16_t d, const frame& f, ps_t t) override { for (auto* o : list_) o->on_deliver(d, f, t); }
+
+  private:
+    std::vector<network_observer*> list_;
+};
+
+// Names of devices and ports, so observers can label what they record.
+struct network_names {
+    struct port_info {
+        std::string peer;              // device at the other end of the link
+        std::uint64_t rate_bps = 0;
+    };
+    struct device_info {
+        std::string name;
+        bool is_switch = false;
+        std::vector<port_info> ports;
+    };
+    std::vector<device_info> devices;
+    std::string port_name(port_id p) const {
+        return devices[p.device].name + "." + devices[p.device].ports[p.port].peer;
+    }
+};
+
+} // namespace tte
