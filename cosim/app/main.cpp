@@ -1,2 +1,187 @@
-// ttesim command line (work in progress in this commit).
-int main() { return 0; }
+// ttesim: the command line.
+//
+//   ttesim run FILE [--out DIR] [--duration T] [--seed N] [--set key=value]... [--quiet]
+//   ttesim check FILE...
+//
+// Exit codes: 0 success, 1 runtime failure (or interrupted run), 2 bad input (command line
+// or scenario file).
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+#include <systemc>
+
+#include "cosim/elab/simulation.h"
+#include "cosim/scenario/loader.h"
+
+namespace po = boost::program_options;
+using namespace tte;
+
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_failure = 1;
+constexpr int exit_bad_input = 2;
+
+const char* const overview =
+    "ttesim - co-simulation of time-triggered systems on a TTEthernet (SAE AS6802) network\n"
+    "\n"
+    "Usage: ttesim <command> [options]\n"
+    "\n"
+    "Commands:\n"
+    "  run FILE      simulate a scenario and print its summary (frames, latencies, drops)\n"
+    "  check FILE... validate scenario files without simulating\n"
+    "\n"
+    "Run 'ttesim <command> --help' for the options of a command.\n"
+    "Scenario files are described in topologies/README.md; try: ttesim run topologies/star.yaml\n"
+    "\n"
+    "Exit codes: 0 success, 1 runtime failure or interrupted run, 2 bad input.\n";
+
+void print_errors(const std::vector<cosim::diagnostic>& errors) {
+    for (const auto& d : errors) std::cerr << d.to_string() << "\n";
+    std::cerr << errors.size() << (errors.size() == 1 ? " error\n" : " errors\n");
+}
+
+int cmd_check(const std::vector<std::string>& args) {
+    po::options_description opts("Options of 'ttesim check FILE...'");
+    opts.add_options()("help,h", "show this help");
+    po::options_description hidden;
+    hidden.add_options()("file", po::value<std::vector<std::string>>(), "scenario files");
+    po::positional_options_description pos;
+    pos.add("file", -1);
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    if (vm.count("help")) {
+        std::cout << "Usage: ttesim check FILE...\n\nValidates scenario files: every problem is printed as\n"
+                     "file:line:column: key.path: message. Exit code 2 if any file has errors.\n\n"
+                  << opts;
+        return exit_ok;
+    }
+    if (!vm.count("file")) {
+        std::cerr << "ttesim check: no scenario file given (see ttesim check --help)\n";
+        return exit_bad_input;
+    }
+    int rc = exit_ok;
+    for (const auto& file : vm["file"].as<std::vector<std::string>>()) {
+        const cosim::load_result r = cosim::load_scenario_file(file);
+        if (!r.ok()) {
+            print_errors(r.errors);
+            rc = exit_bad_input;
+            continue;
+        }
+        const auto& n = r.value->network;
+        std::cout << file << ": OK (" << n.devices.size() << " devices, " << n.links.size() << " links, "
+                  << n.virtual_links.size() << " virtual links, " << n.best_effort.size() << " best-effort flows)\n";
+    }
+    return rc;
+}
+
+void on_signal(int) { cosim::simulation::request_stop(); }
+
+int cmd_run(const std::vector<std::string>& args) {
+    po::options_description opts("Options of 'ttesim run FILE'");
+    opts.add_options()
+        ("help,h", "show this help")
+        ("out,o", po::value<std::string>()->default_value("out"), "directory for traces and reports")
+        ("duration,d", po::value<std::string>(), "simulated time, e.g. '10 s' (overrides the file)")
+        ("seed,s", po::value<std::string>(), "random seed (overrides the file)")
+        ("set", po::value<std::vector<std::string>>()->composing(),
+         "override a scenario value: --set network.rate='1 Gbit/s' (repeatable)")
+        ("quiet,q", "print nothing but errors");
+    po::options_description hidden;
+    hidden.add_options()("file", po::value<std::vector<std::string>>(), "scenario file");
+    po::positional_options_description pos;
+    pos.add("file", -1);
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+        std::cout << "Usage: ttesim run FILE [options]\n\n"
+                     "Simulates the scenario FILE and prints a summary: frames per traffic class, latency\n"
+                     "(min/mean/max/jitter) per virtual link and destination, drops per reason. Writes under\n"
+                     "--out: latency.csv, summary.json, run.txt and one pcap per capture point named in the\n"
+                     "scenario's traces.pcap. Ctrl-C stops at the current time and still writes every output.\n\n"
+                  << opts
+                  << "\nExample: ttesim run topologies/star.yaml --duration '1 s' --out out/star\n";
+        return exit_ok;
+    }
+    const auto files = vm.count("file") ? vm["file"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    if (files.size() != 1) {
+        std::cerr << "ttesim run: expected exactly one scenario file (see ttesim run --help)\n";
+        return exit_bad_input;
+    }
+    cosim::load_options lo;
+    if (vm.count("duration")) lo.overrides.push_back({"duration", vm["duration"].as<std::string>()});
+    if (vm.count("seed")) lo.overrides.push_back({"seed", vm["seed"].as<std::string>()});
+    if (vm.count("set")) {
+        for (const auto& kv : vm["set"].as<std::vector<std::string>>()) {
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0) {
+                std::cerr << "ttesim run: --set expects key=value, got '" << kv << "'\n";
+                return exit_bad_input;
+            }
+            lo.overrides.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
+        }
+    }
+    const cosim::load_result r = cosim::load_scenario_file(files[0], lo);
+    if (!r.ok()) {
+        print_errors(r.errors);
+        return exit_bad_input;
+    }
+    const bool quiet = vm.count("quiet") > 0;
+    cosim::run_options ro;
+    ro.out_dir = vm["out"].as<std::string>();
+    ro.progress = !quiet && isatty(STDERR_FILENO);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    cosim::simulation sim(*r.value, ro);
+    const cosim::run_report rep = sim.run(std::cerr);
+    if (!quiet) sim.print_summary(rep, std::cout);
+    if (rep.interrupted) {
+        std::cerr << "ttesim run: interrupted at " << static_cast<double>(rep.simulated) / ps_per_s
+                  << " s simulated; outputs are complete up to that time\n";
+        return exit_failure;
+    }
+    return exit_ok;
+}
+
+} // namespace
+
+int sc_main(int argc, char* argv[]) {
+    sc_core::sc_set_time_resolution(1, sc_core::SC_PS);
+    sc_core::sc_report_handler::set_actions("/IEEE_Std_1666/deprecated", sc_core::SC_DO_NOTHING);
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+        std::string(argv[1]) == "help") {
+        std::cout << overview;
+        return argc < 2 ? exit_bad_input : exit_ok;
+    }
+    const std::string command = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    try {
+        if (command == "run") return cmd_run(args);
+        if (command == "check") return cmd_check(args);
+        std::cerr << "ttesim: unknown command '" << command << "'\n\n" << overview;
+        return exit_bad_input;
+    } catch (const po::error& e) {
+        std::cerr << "ttesim " << command << ": " << e.what() << " (see ttesim " << command << " --help)\n";
+        return exit_bad_input;
+    } catch (const std::exception& e) {
+        std::cerr << "ttesim " << command << ": error: " << e.what() << "\n";
+        return exit_failure;
+    }
+}
+
+int main(int argc, char* argv[]) {
+    // The SystemC banner would pollute the summary on stdout.
+    setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+    return sc_core::sc_elab_and_sim(argc, argv);
+}

@@ -1,0 +1,252 @@
+#include "cosim/elab/network_top.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <string>
+
+#include "cosim/scenario/tt_plan.h"
+#include "ttethernet/endsystem/end_system.h"
+#include "ttethernet/switch/tte_switch.h"
+
+namespace tte::cosim {
+namespace {
+
+integration_policy to_model(egress_policy p) {
+    switch (p) {
+    case egress_policy::timely_block: return integration_policy::timely_block;
+    case egress_policy::shuffling: return integration_policy::shuffling;
+    case egress_policy::preemption: return integration_policy::preemption;
+    }
+    return integration_policy::timely_block;
+}
+
+// SystemC object names allow letters, digits and '_' only.
+std::string module_name(const std::string& n) {
+    std::string out = n;
+    for (char& c : out)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+    return out;
+}
+
+// Everything the elaboration derives per device before the modules exist.
+struct device_plan {
+    struct port_plan {
+        std::string peer;
+        int peer_index = -1;
+        port_params params;
+    };
+    std::vector<port_plan> ports;
+    end_system_params es;
+    switch_params sw;
+    int port_to(int peer) const {
+        for (std::size_t i = 0; i < ports.size(); ++i)
+            if (ports[i].peer_index == peer) return static_cast<int>(i);
+        return -1;
+    }
+};
+
+// Port of every switch towards every end system, over shortest paths (static forwarding).
+void add_static_tables(const scenario& s, std::vector<device_plan>& plans) {
+    const auto& devs = s.network.devices;
+    for (std::size_t sw = 0; sw < devs.size(); ++sw) {
+        if (devs[sw].kind != device_kind::switch_device || devs[sw].forwarding != be_forwarding::static_tables) continue;
+        // BFS from the switch, remembering through which own port each device was reached.
+        std::vector<int> via(devs.size(), -1);
+        std::deque<int> todo;
+        for (std::size_t p = 0; p < plans[sw].ports.size(); ++p) {
+            const int n = plans[sw].ports[p].peer_index;
+            if (via[static_cast<std::size_t>(n)] < 0) {
+                via[static_cast<std::size_t>(n)] = static_cast<int>(p);
+                todo.push_back(n);
+            }
+        }
+        via[sw] = -2;
+        while (!todo.empty()) {
+            const int d = todo.front();
+            todo.pop_front();
+            if (devs[static_cast<std::size_t>(d)].kind != device_kind::switch_device) continue;
+            for (const auto& p : plans[static_cast<std::size_t>(d)].ports) {
+                if (via[static_cast<std::size_t>(p.peer_index)] != -1) continue;
+                via[static_cast<std::size_t>(p.peer_index)] = via[static_cast<std::size_t>(d)];
+                todo.push_back(p.peer_index);
+            }
+        }
+        for (std::size_t d = 0; d < devs.size(); ++d)
+            if (devs[d].kind == device_kind::end_system && via[d] >= 0)
+                plans[sw].sw.static_table.push_back({devs[d].mac, static_cast<std::uint16_t>(via[d])});
+    }
+}
+
+void plan_tt_traffic(const scenario& s, std::vector<device_plan>& plans) {
+    const ps_t cycle = s.network.cluster_cycle;
+    for (const tt_vl_plan& vl : plan_tt(s)) {
+        const virtual_link_config* cfg = nullptr;
+        for (const auto& v : s.network.virtual_links)
+            if (v.id == vl.id) cfg = &v;
+        const int source = s.device_index(cfg->from);
+        plans[static_cast<std::size_t>(source)].es.tt_send.push_back({vl.id, vl.period, cfg->offset, vl.size});
+        std::map<int, sw_tt_vl> switch_vls;
+        for (const tt_hop_plan& hop : vl.hops) {
+            const int u = s.device_index(hop.device);
+            const int v = s.device_index(hop.next);
+            device_plan& pu = plans[static_cast<std::size_t>(u)];
+            const int out = pu.port_to(v);
+            // The egress port of u reserves this VL's slot in every period of the cluster cycle.
+            port_params& pp = pu.ports[static_cast<std::size_t>(out)].params;
+            for (ps_t k = 0; k * vl.period < cycle; ++k)
+                pp.tt_slots.push_back({(hop.send + k * vl.period) % cycle, frame_slot_time(vl.size, hop.rate_bps)});
+            if (s.network.devices[static_cast<std::size_t>(u)].kind == device_kind::switch_device)
+                switch_vls[u].egress.push_back({static_cast<std::uint16_t>(out), hop.send});
+            if (s.network.devices[static_cast<std::size_t>(v)].kind == device_kind::switch_device) {
+                sw_tt_vl& sv = switch_vls[v];
+                sv.id = vl.id;
+                sv.period = vl.period;
+                sv.window_start = hop.window_start;
+                sv.window_end = hop.window_end;
+            } else {
+                plans[static_cast<std::size_t>(v)].es.tt_receive.push_back(
+                    {vl.id, vl.period, hop.window_start, hop.window_end});
+            }
+        }
+        for (auto& [sw, sv] : switch_vls) plans[static_cast<std::size_t>(sw)].sw.tt.push_back(sv);
+    }
+    for (auto& p : plans)
+        for (auto& port : p.ports) {
+            port.params.cluster_cycle = cycle;
+            std::sort(port.params.tt_slots.begin(), port.params.tt_slots.end(),
+                      [](const tt_reservation& a, const tt_reservation& b) { return a.start < b.start; });
+        }
+}
+
+void plan_rc_traffic(const scenario& s, std::vector<device_plan>& plans) {
+    for (const auto& vl : s.network.virtual_links) {
+        if (vl.cls != traffic_class::rc) continue;
+        const int source = s.device_index(vl.from);
+        const device_config& src = s.network.devices[static_cast<std::size_t>(source)];
+        plans[static_cast<std::size_t>(source)].es.rc_send.push_back(
+            {vl.id, vl.bag, vl.interval, vl.start, vl.size, vl.priority, src.rc_queue_frames});
+        std::map<int, sw_rc_vl> switch_vls;
+        std::vector<std::pair<int, int>> seen;   // (u, v) hops already configured (multicast)
+        for (const auto& route : vl.routes) {
+            for (std::size_t h = 0; h + 1 < route.size(); ++h) {
+                const int u = s.device_index(route[h]);
+                const int v = s.device_index(route[h + 1]);
+                if (std::find(seen.begin(), seen.end(), std::make_pair(u, v)) != seen.end()) continue;
+                seen.push_back({u, v});
+                const device_config& du = s.network.devices[static_cast<std::size_t>(u)];
+                if (du.kind == device_kind::switch_device) {
+                    sw_rc_vl& sv = switch_vls[u];
+                    sv.id = vl.id;
+                    sv.min_gap = vl.bag - vl.jitter;
+                    sv.egress_bag = vl.bag;
+                    sv.priority = vl.priority;
+                    sv.capacity = du.rc_queue_frames;
+                    sv.egress.push_back(static_cast<std::uint16_t>(plans[static_cast<std::size_t>(u)].port_to(v)));
+                }
+                if (s.network.devices[static_cast<std::size_t>(v)].kind == device_kind::end_system)
+                    plans[static_cast<std::size_t>(v)].es.rc_receive.push_back({vl.id, vl.bag - vl.jitter});
+            }
+        }
+        for (auto& [sw, sv] : switch_vls) plans[static_cast<std::size_t>(sw)].sw.rc.push_back(sv);
+    }
+}
+
+void plan_be_traffic(const scenario& s, std::vector<device_plan>& plans) {
+    for (std::size_t i = 0; i < s.network.best_effort.size(); ++i) {
+        const be_flow_config& f = s.network.best_effort[i];
+        const int src = s.device_index(f.from);
+        const device_config& dst = s.network.devices[static_cast<std::size_t>(s.device_index(f.to))];
+        plans[static_cast<std::size_t>(src)].es.be_flows.push_back(
+            {static_cast<std::uint16_t>(i), dst.mac, f.size, f.interval.min, f.interval.max, f.start});
+    }
+}
+
+} // namespace
+
+network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_core::sc_module(name) {
+    const auto& devs = s.network.devices;
+    std::vector<device_plan> plans(devs.size());
+    for (std::size_t i = 0; i < devs.size(); ++i) {
+        plans[i].es.mac = devs[i].mac;
+        plans[i].es.ct = s.network.ct;
+        plans[i].es.seed = s.seed;
+        plans[i].sw.ct = s.network.ct;
+        plans[i].sw.technology_latency = devs[i].technology_latency;
+        plans[i].sw.learning = devs[i].forwarding == be_forwarding::learning;
+    }
+    // Ports in link order: a device's port k is its k-th link in the file.
+    for (const auto& l : s.network.links) {
+        const int a = s.device_index(l.a);
+        const int b = s.device_index(l.b);
+        for (auto [self, peer] : {std::pair{a, b}, std::pair{b, a}}) {
+            const device_config& d = devs[static_cast<std::size_t>(self)];
+            device_plan::port_plan pp;
+            pp.peer = devs[static_cast<std::size_t>(peer)].name;
+            pp.peer_index = peer;
+            pp.params.rate_bps = l.rate_bps;
+            pp.params.policy = to_model(d.policy);
+            pp.params.timely_block_margin = d.timely_block_margin;
+            pp.params.be_capacity = d.be_queue_frames;
+            plans[static_cast<std::size_t>(self)].ports.push_back(pp);
+        }
+    }
+    plan_tt_traffic(s, plans);
+    plan_rc_traffic(s, plans);
+    plan_be_traffic(s, plans);
+    add_static_tables(s, plans);
+
+    names_.devices.resize(devs.size());
+    for (std::size_t i = 0; i < devs.size(); ++i) {
+        const auto idx = static_cast<std::uint16_t>(i);
+        const std::string mname = module_name(devs[i].name);
+        if (devs[i].kind == device_kind::switch_device)
+            devices_.push_back(std::make_unique<tte_switch>(mname.c_str(), idx, pool_, local_clock(), plans[i].sw));
+        else
+            devices_.push_back(std::make_unique<end_system>(mname.c_str(), idx, pool_, local_clock(), plans[i].es));
+        names_.devices[i].name = devs[i].name;
+        names_.devices[i].is_switch = devs[i].kind == device_kind::switch_device;
+        for (const auto& p : plans[i].ports) {
+            devices_.back()->add_port(module_name(p.peer), p.params);
+            names_.devices[i].ports.push_back({p.peer, p.params.rate_bps});
+        }
+    }
+    std::vector<std::size_t> next_port(devs.size(), 0);
+    for (std::size_t k = 0; k < s.network.links.size(); ++k) {
+        const auto& l = s.network.links[k];
+        const auto a = static_cast<std::size_t>(s.device_index(l.a));
+        const auto b = static_cast<std::size_t>(s.device_index(l.b));
+        links_.push_back(std::make_unique<tte::link>(("link_" + std::to_string(k)).c_str(),
+                                                     link_params{l.rate_bps, l.propagation}));
+        egress_port& pa = devices_[a]->port(next_port[a]++);
+        egress_port& pb = devices_[b]->port(next_port[b]++);
+        pa.tx.bind(links_.back()->a_to_b.in);
+        links_.back()->a_to_b.out.bind(pb.rx);
+        pb.tx.bind(links_.back()->b_to_a.in);
+        links_.back()->b_to_a.out.bind(pa.rx);
+    }
+}
+
+network_top::~network_top() = default;
+
+void network_top::attach(network_observer* o) {
+    hub_.add(o);
+    for (auto& d : devices_) d->set_observer(&hub_);
+}
+
+std::uint64_t network_top::activations() const {
+    std::uint64_t n = 0;
+    for (const auto& d : devices_) n += d->activations();
+    for (const auto& l : links_) n += l->a_to_b.activations() + l->b_to_a.activations();
+    return n;
+}
+
+ps_t network_top::longest_frame_time() const {
+    std::uint64_t slowest = 0;
+    for (const auto& d : names_.devices)
+        for (const auto& p : d.ports)
+            if (slowest == 0 || p.rate_bps < slowest) slowest = p.rate_bps;
+    return slowest == 0 ? 0 : frame_wire_time(max_frame_bytes, slowest);
+}
+
+} // namespace tte::cosim

@@ -1,1 +1,53 @@
+#include "ttethernet/link/link.h"
 
+namespace tte {
+
+link_half::link_half(sc_core::sc_module_name name, const link_params& p)
+    : sc_core::sc_module(name), in("in"), out("out"), params_(p) {
+    in.bind(static_cast<eth_receiver_if&>(*this));
+    out.bind(static_cast<eth_sender_if&>(*this));
+    SC_METHOD(deliver);
+    sensitive << head_arrives_;
+    dont_initialize();
+}
+
+void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
+    if (txn.command == eth_command::abort) {
+        // Preemption: the frame is cut; its remaining bits never reach the peer.
+        for (std::size_t i = flight_.size(); i-- > 0;) {
+            if (flight_[i].txn.frame.get() == txn.frame.get() && flight_[i].txn.first_bit == txn.first_bit) {
+                const bool was_head = i == 0;
+                flight_.erase(i);
+                if (was_head) {
+                    head_arrives_.cancel();
+                    arm_head();
+                }
+                return;
+            }
+        }
+        return;
+    }
+    const ps_t arrival = txn.first_bit + frame_wire_time(txn.frame->size, params_.rate_bps) + params_.propagation;
+    flight_.push_back({arrival, txn});
+    if (flight_.size() == 1) arm_head();
+}
+
+void link_half::arm_head() {
+    if (!flight_.empty()) head_arrives_.notify(to_sc(flight_.front().last_bit_arrival - now_ps()));
+}
+
+void link_half::deliver() {
+    ++activations_;
+    const ps_t now = now_ps();
+    while (!flight_.empty() && flight_.front().last_bit_arrival <= now) {
+        in_flight f = flight_.pop_front();
+        sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+        out->b_transport(f.txn, zero);
+    }
+    arm_head();
+}
+
+link::link(sc_core::sc_module_name name, const link_params& p)
+    : sc_core::sc_module(name), a_to_b("a_to_b", p), b_to_a("b_to_a", p) {}
+
+} // namespace tte

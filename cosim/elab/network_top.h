@@ -1,0 +1,42 @@
+#pragma once
+// The virtual prototype's network, built from a validated scenario (the "top" of
+// style.md: tests build exactly what the command line runs). It instantiates the devices,
+// their ports and the links, and configures every schedule, window, policer and shaper
+// from the scenario and its TT plan. Models never read the scenario themselves.
+#include <memory>
+#include <vector>
+
+#include <systemc>
+
+#include "cosim/scenario/scenario.h"
+#include "ttethernet/core/observer.h"
+#include "ttethernet/device/tte_device.h"
+#include "ttethernet/link/link.h"
+
+namespace tte::cosim {
+
+class network_top : public sc_core::sc_module {
+  public:
+    network_top(sc_core::sc_module_name name, const scenario& s);
+    ~network_top() override;
+
+    // Observers must be attached before the simulation starts.
+    void attach(network_observer* o);
+    const network_names& names() const { return names_; }
+    tte_device& device(std::size_t i) { return *devices_[i]; }
+    std::size_t device_count() const { return devices_.size(); }
+    // Sum of process activations of all devices, ports and links.
+    std::uint64_t activations() const;
+    // Longest frame wire time on the slowest link (pcap reorder horizon).
+    ps_t longest_frame_time() const;
+    const frame_pool& pool() const { return pool_; }
+
+  private:
+    frame_pool pool_;   // declared first: destroyed after every frame holder
+    std::vector<std::unique_ptr<tte_device>> devices_;
+    std::vector<std::unique_ptr<tte::link>> links_;
+    observer_hub hub_;
+    network_names names_;
+};
+
+} // namespace tte::cosim

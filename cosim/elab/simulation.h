@@ -1,0 +1,58 @@
+#pragma once
+// One run of a scenario: elaborate the network, attach the requested observers, advance
+// the kernel in slices (progress line, clean stop on request), then close every trace and
+// write the reports. Used by `ttesim run` and by end-to-end tests.
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cosim/elab/network_top.h"
+#include "cosim/scenario/scenario.h"
+#include "traces/latency_stats.h"
+#include "traces/pcap_writer.h"
+
+namespace tte::cosim {
+
+struct run_options {
+    std::string out_dir;     // empty: write no files
+    bool progress = false;   // progress line on stderr while running
+};
+
+struct run_report {
+    ps_t simulated = 0;           // simulated time reached
+    bool interrupted = false;     // stopped early by request_stop()
+    double wall_seconds = 0;
+    double cpu_seconds = 0;
+    std::uint64_t activations = 0;   // process activations of the network model
+    std::uint64_t delta_cycles = 0;  // kernel delta cycles
+    std::uint64_t frame_hops = 0;    // frame transmissions (one frame over one link)
+};
+
+class simulation {
+  public:
+    // Elaborates; throws std::runtime_error when an output file cannot be created.
+    simulation(const scenario& s, const run_options& options);
+    ~simulation();
+
+    run_report run(std::ostream& log);
+    void print_summary(const run_report& r, std::ostream& out) const;
+
+    network_top& top() { return *top_; }
+    const traces::latency_stats* stats() const { return stats_.get(); }
+
+    // Async-signal-safe: asks a running simulation to stop at the end of its current slice.
+    static void request_stop();
+
+  private:
+    void write_reports(const run_report& r) const;
+
+    const scenario& scenario_;
+    run_options options_;
+    std::unique_ptr<network_top> top_;
+    std::unique_ptr<traces::latency_stats> stats_;
+    std::vector<std::unique_ptr<traces::pcap_capture>> pcaps_;
+};
+
+} // namespace tte::cosim

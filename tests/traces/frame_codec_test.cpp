@@ -1,0 +1,185 @@
+// frame_codec: the bytes pcap traces carry. Expected values are written out by hand from
+// as6802.md §1-§2 and IEEE 802.3, not computed with the codec.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "tests/traces/trace_test_frames.h"
+#include "ttethernet/core/frame_codec.h"
+
+namespace tte {
+namespace {
+
+using test::test_ct_marker;
+
+std::vector<std::uint8_t> encode(const frame& f) {
+    std::vector<std::uint8_t> b(max_frame_bytes + 16, 0xee);   // 0xee: detects writes past the end
+    b.resize(encode_frame(f, b.data()) + 16);
+    return b;
+}
+
+std::uint32_t fcs_of(const std::vector<std::uint8_t>& b, std::size_t n) {
+    // Least significant byte first on the wire.
+    return std::uint32_t(b[n - 4]) | std::uint32_t(b[n - 3]) << 8 | std::uint32_t(b[n - 2]) << 16 |
+           std::uint32_t(b[n - 1]) << 24;
+}
+
+TEST(crc32, check_value_of_123456789) {
+    const char* s = "123456789";
+    EXPECT_EQ(crc32_ieee(reinterpret_cast<const std::uint8_t*>(s), 9), 0xCBF43926u);
+}
+
+TEST(crc32, empty_input) { EXPECT_EQ(crc32_ieee(nullptr, 0), 0u); }
+
+TEST(frame_codec, fcs_is_crc_of_the_frame_lsb_first_with_the_802_3_residue) {
+    frame_pool pool;
+    auto f = test::critical_frame(pool, traffic_class::tt, 0x100, 100);
+    const auto b = encode(*f);
+    EXPECT_EQ(fcs_of(b, 100), crc32_ieee(b.data(), 96));
+    // A receiver running the CRC over frame + FCS gets the fixed 802.3 residue.
+    EXPECT_EQ(crc32_ieee(b.data(), 100), 0x2144DF1Cu);
+}
+
+TEST(frame_codec, tt_frame_of_64_bytes_has_marker_ctid_and_length_field) {
+    frame_pool pool;
+    auto f = test::critical_frame(pool, traffic_class::tt, 0x1234, 64, 7);
+    f->created = 0x0102030405060708;
+    const auto b = encode(*f);
+    ASSERT_EQ(b.size() - 16, 64u);
+    const std::uint8_t expected_header[] = {
+        0x03, 0x04, 0x05, 0x06, 0x12, 0x34,   // CT marker, CT-ID big-endian
+        0x02, 0x00, 0x00, 0x00, 0x00, 0x01,   // source
+        0x00, 0x2e,                           // 802.3 length: 46 payload bytes
+        'T', 'S', 1, 0,                       // ttesim header: magic, version, class TT
+        0x12, 0x34,                           // vl
+        0x00, 0x00, 0x00, 0x07,               // seq
+        0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08};   // created
+    EXPECT_EQ(std::memcmp(b.data(), expected_header, sizeof expected_header), 0);
+    for (std::size_t i = sizeof expected_header; i < 60; ++i) EXPECT_EQ(b[i], 0) << "padding byte " << i;
+    EXPECT_EQ(b[64], 0xee) << "wrote past the frame";
+}
+
+TEST(frame_codec, short_frames_are_padded_to_64_bytes) {
+    frame_pool pool;
+    auto f = test::critical_frame(pool, traffic_class::rc, 1, 64);
+    f->size = 20;
+    EXPECT_EQ(encode(*f).size() - 16, 64u);
+}
+
+TEST(frame_codec, application_data_is_cut_to_the_room_in_the_frame) {
+    frame_pool pool;
+    auto f = test::critical_frame(pool, traffic_class::tt, 1, 64);
+    f->data_len = 64;
+    for (std::size_t i = 0; i < 64; ++i) f->data[i] = std::uint8_t(0xa0 + i);
+    const auto b = encode(*f);
+    // 64 - 14 header - 18 ttesim header - 4 FCS = 28 bytes of data fit.
+    for (std::size_t i = 0; i < 28; ++i) EXPECT_EQ(b[32 + i], std::uint8_t(0xa0 + i));
+    EXPECT_EQ(crc32_ieee(b.data(), 64), 0x2144DF1Cu);
+    EXPECT_EQ(b[64], 0xee);
+}
+
+TEST(frame_codec, pcf_layout_follows_as6802) {
+    frame_pool pool;
+    pcf_fields p;
+    p.integration_cycle = 0x11223344;
+    p.membership_new = 0x80000001;
+    p.sync_priority = 0x04;
+    p.sync_domain = 0x02;
+    p.type = 0xf8;   // only the low nibble goes on the wire
+    p.transparent_clock = 0x0102030405060708;
+    auto f = test::pcf_frame(pool, 0x0042, p);
+    const auto b = encode(*f);
+    ASSERT_EQ(b.size() - 16, 64u);
+    EXPECT_EQ(b[12], 0x89);
+    EXPECT_EQ(b[13], 0x1d);
+    const std::uint8_t body[] = {0x11, 0x22, 0x33, 0x44,   // 14: integration cycle
+                                 0x80, 0x00, 0x00, 0x01,   // 18: membership
+                                 0, 0, 0, 0,               // 22: reserved
+                                 0x04, 0x02,               // 26: sync priority, sync domain
+                                 0x08, 0, 0, 0, 0, 0,      // 28: type in the low nibble, reserved
+                                 1, 2, 3, 4, 5, 6, 7, 8};  // 34: transparent clock
+    EXPECT_EQ(std::memcmp(b.data() + 14, body, sizeof body), 0);
+    EXPECT_EQ(b[28] & 0xf0, 0);
+    for (std::size_t i = 42; i < 60; ++i) EXPECT_EQ(b[i], 0) << "padding byte " << i;
+    EXPECT_EQ(crc32_ieee(b.data(), 64), 0x2144DF1Cu);
+}
+
+TEST(frame_codec, pcf_round_trip) {
+    frame_pool pool;
+    pcf_fields p;
+    p.integration_cycle = 0xfffffffe;
+    p.membership_new = 0x3f;
+    p.sync_priority = 7;
+    p.sync_domain = 9;
+    p.type = 0x4;
+    p.transparent_clock = 123456ULL << 16;
+    auto f = test::pcf_frame(pool, 0x0011, p);
+    const auto b = encode(*f);
+    const auto d = decode_frame(b.data(), 64);
+    ASSERT_TRUE(d);
+    EXPECT_TRUE(d->fcs_ok);
+    EXPECT_EQ(d->cls, traffic_class::pcf);
+    EXPECT_EQ(d->dst, mac_address::critical(test_ct_marker, 0x0011));
+    EXPECT_EQ(d->ethertype, ethertype_pcf);
+    ASSERT_TRUE(d->pcf);
+    EXPECT_EQ(d->pcf->integration_cycle, p.integration_cycle);
+    EXPECT_EQ(d->pcf->membership_new, p.membership_new);
+    EXPECT_EQ(d->pcf->sync_priority, p.sync_priority);
+    EXPECT_EQ(d->pcf->sync_domain, p.sync_domain);
+    EXPECT_EQ(d->pcf->type, p.type);
+    EXPECT_EQ(d->pcf->transparent_clock, p.transparent_clock);
+}
+
+TEST(frame_codec, data_frames_round_trip) {
+    frame_pool pool;
+    for (traffic_class c : {traffic_class::tt, traffic_class::rc, traffic_class::be}) {
+        for (std::uint16_t size : {64, 65, 300, 1518}) {
+            auto f = c == traffic_class::be ? test::be_frame(pool, 9, size, 77)
+                                            : test::critical_frame(pool, c, 0x0200, size, 77);
+            f->created = 987654321012;
+            f->data_len = 5;
+            for (std::size_t i = 0; i < 5; ++i) f->data[i] = std::uint8_t(i + 1);
+            const auto b = encode(*f);
+            ASSERT_EQ(b.size() - 16, size);
+            const auto d = decode_frame(b.data(), size);
+            ASSERT_TRUE(d);
+            EXPECT_TRUE(d->fcs_ok);
+            EXPECT_TRUE(d->has_ttesim_header);
+            EXPECT_EQ(d->cls, c);
+            EXPECT_EQ(d->vl, f->vl);
+            EXPECT_EQ(d->seq, 77u);
+            EXPECT_EQ(d->created, 987654321012);
+            EXPECT_EQ(d->size, size);
+            EXPECT_EQ(d->dst, f->dst);
+            EXPECT_EQ(d->src, f->src);
+            EXPECT_EQ(d->ethertype, f->ethertype);
+            EXPECT_EQ(b[32], 1);
+            EXPECT_EQ(b[36], 5);
+        }
+    }
+}
+
+TEST(frame_codec, corrupted_frame_fails_the_fcs) {
+    frame_pool pool;
+    auto f = test::be_frame(pool, 1, 128);
+    auto b = encode(*f);
+    b[40] ^= 0x10;
+    const auto d = decode_frame(b.data(), 128);
+    ASSERT_TRUE(d);
+    EXPECT_FALSE(d->fcs_ok);
+}
+
+TEST(frame_codec, foreign_and_short_frames) {
+    std::vector<std::uint8_t> b(64, 0);
+    b[12] = 0x08;   // IPv4, no ttesim header
+    const auto d = decode_frame(b.data(), b.size());
+    ASSERT_TRUE(d);
+    EXPECT_FALSE(d->has_ttesim_header);
+    EXPECT_FALSE(d->pcf);
+    EXPECT_FALSE(decode_frame(b.data(), 17));
+}
+
+} // namespace
+} // namespace tte

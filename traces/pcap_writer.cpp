@@ -1,0 +1,221 @@
+#include "traces/pcap_writer.h"
+
+#include <pcap/pcap.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "ttethernet/core/frame_codec.h"
+
+namespace tte::traces {
+
+struct pcap_capture::record {
+    ps_t timestamp = 0;           // first bit at the captured port
+    std::uint64_t sequence = 0;   // insertion order, breaks timestamp ties
+    port_id port;
+    const frame* source = nullptr;  // the frame object reported, to match on_abort
+    bool is_transmit = false;
+    std::uint32_t length = 0;
+    std::array<std::uint8_t, max_frame_bytes> bytes{};
+};
+
+namespace {
+
+// std::push_heap builds a max-heap; ordering by "later than" puts the oldest record on top.
+struct later_than {
+    template <class R>
+    bool operator()(const R* a, const R* b) const {
+        if (a->timestamp != b->timestamp) return a->timestamp > b->timestamp;
+        return a->sequence > b->sequence;
+    }
+};
+
+void check_indices(const network_names& names, std::uint16_t device, std::optional<std::uint16_t> port) {
+    if (device >= names.devices.size())
+        throw std::invalid_argument("pcap capture: no device with index " + std::to_string(device));
+    const auto& d = names.devices[device];
+    if (port && *port >= d.ports.size())
+        throw std::invalid_argument("pcap capture: device " + d.name + " has no port " + std::to_string(*port));
+}
+
+} // namespace
+
+pcap_capture::pcap_capture(const std::string& path, const network_names& names, std::uint16_t device,
+                           std::optional<std::uint16_t> port, ps_t reorder_horizon)
+    : path_(path), device_(device), port_(port), horizon_(reorder_horizon) {
+    check_indices(names, device, port);
+    if (reorder_horizon < 0) throw std::invalid_argument("pcap capture " + path + ": negative reorder horizon");
+    pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, 65535, PCAP_TSTAMP_PRECISION_NANO);
+    if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
+    dumper_ = pcap_dump_open(pcap_, path.c_str());
+    if (!dumper_) {
+        // libpcap's message already names the file, e.g. "x.pcap: No such file or directory".
+        const std::string reason = pcap_geterr(pcap_);
+        pcap_close(pcap_);
+        pcap_ = nullptr;
+        throw std::runtime_error("pcap capture: cannot create " + path + ": " + reason);
+    }
+}
+
+pcap_capture::~pcap_capture() {
+    try {
+        close();
+    } catch (...) {
+        // A destructor must not throw; callers who care call close() themselves.
+    }
+}
+
+bool pcap_capture::captures(port_id at) const {
+    return at.device == device_ && (!port_ || at.port == *port_);
+}
+
+// --- hooks ---------------------------------------------------------------------------
+
+void pcap_capture::on_transmit(port_id at, const frame& f, ps_t first_bit, ps_t /*last_bit*/) {
+    if (!is_open()) return;
+    if (captures(at)) add_record(at, f, first_bit, true);
+    // A transmission is reported as it starts, so the current time is its first bit.
+    advance(first_bit);
+}
+
+void pcap_capture::on_abort(port_id at, const frame& f, ps_t first_bit, ps_t when) {
+    if (!is_open()) return;
+    if (captures(at)) {
+        const auto match = std::find_if(heap_.begin(), heap_.end(), [&](const record* r) {
+            return r->is_transmit && r->source == &f && r->timestamp == first_bit && r->port.device == at.device &&
+                   r->port.port == at.port;
+        });
+        // The record is still pending: it cannot be written before `when - horizon`, and an
+        // abort happens before the frame's last bit, i.e. within one wire time of first_bit.
+        if (match != heap_.end()) {
+            free_.push_back(*match);
+            heap_.erase(match);
+            std::make_heap(heap_.begin(), heap_.end(), later_than{});
+            ++aborted_;
+        }
+    }
+    advance(when);
+}
+
+void pcap_capture::on_receive(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) {
+    if (!is_open()) return;
+    if (captures(at)) add_record(at, f, first_bit, false);
+    advance(last_bit);
+}
+
+// Other hooks carry no frame for the capture but tell the time, so records leave sooner.
+void pcap_capture::on_drop(port_id, const frame&, drop_reason, ps_t when) {
+    if (is_open()) advance(when);
+}
+void pcap_capture::on_deliver(std::uint16_t, const frame&, ps_t when) {
+    if (is_open()) advance(when);
+}
+
+// --- reorder buffer --------------------------------------------------------------------
+
+pcap_capture::record* pcap_capture::take_free_record() {
+    if (free_.empty()) {
+        storage_.push_back(std::make_unique<record>());
+        free_.push_back(storage_.back().get());
+        // Keep the heap's capacity ahead of the pool, so that push_back never reallocates.
+        if (heap_.capacity() < storage_.size()) heap_.reserve(2 * storage_.size());
+    }
+    record* r = free_.back();
+    free_.pop_back();
+    return r;
+}
+
+void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit) {
+    if (f.size > max_frame_bytes)
+        throw std::length_error("pcap capture " + path_ + ": frame of " + std::to_string(f.size) +
+                                " bytes exceeds " + std::to_string(max_frame_bytes));
+    if (written_ > 0 && timestamp < last_written_)
+        throw std::logic_error("pcap capture " + path_ + ": record at " + std::to_string(timestamp) +
+                               " ps is older than one already written at " + std::to_string(last_written_) +
+                               " ps; the reorder horizon of " + std::to_string(horizon_) +
+                               " ps is shorter than a frame's wire time");
+    record* r = take_free_record();
+    r->timestamp = timestamp;
+    r->sequence = next_sequence_++;
+    r->port = at;
+    r->source = &f;
+    r->is_transmit = is_transmit;
+    r->length = static_cast<std::uint32_t>(encode_frame(f, r->bytes.data()));
+    heap_.push_back(r);
+    std::push_heap(heap_.begin(), heap_.end(), later_than{});
+}
+
+void pcap_capture::advance(ps_t event_time) {
+    now_ = std::max(now_, event_time);
+    write_older_than(now_ - horizon_);
+}
+
+void pcap_capture::write_older_than(ps_t limit) {
+    const bool any = !heap_.empty() && heap_.front()->timestamp < limit;
+    while (!heap_.empty() && heap_.front()->timestamp < limit) write_oldest();
+    if (any) check_file_error("writing");
+}
+
+void pcap_capture::write_oldest() {
+    std::pop_heap(heap_.begin(), heap_.end(), later_than{});
+    record* r = heap_.back();
+    heap_.pop_back();
+    write_record(*r);
+    free_.push_back(r);
+}
+
+void pcap_capture::write_record(const record& r) {
+    // Nanosecond pcap: tv_usec carries nanoseconds. Sub-nanosecond picoseconds are truncated.
+    const ps_t ns = r.timestamp / ps_per_ns;
+    pcap_pkthdr h{};
+    h.ts.tv_sec = static_cast<decltype(h.ts.tv_sec)>(ns / 1000000000);
+    h.ts.tv_usec = static_cast<decltype(h.ts.tv_usec)>(ns % 1000000000);
+    h.caplen = r.length;
+    h.len = r.length;
+    pcap_dump(reinterpret_cast<u_char*>(dumper_), &h, r.bytes.data());
+    last_written_ = r.timestamp;
+    ++written_;
+}
+
+// --- file ------------------------------------------------------------------------------
+
+void pcap_capture::check_file_error(const char* doing) {
+    // pcap_dump() reports nothing; the stdio error flag tells whether a write failed.
+    if (std::ferror(pcap_dump_file(dumper_)))
+        fail(std::string(doing) + " failed: " + std::strerror(errno ? errno : EIO));
+}
+
+void pcap_capture::flush() {
+    if (!is_open()) return;
+    while (!heap_.empty()) write_oldest();
+    check_file_error("writing");
+    errno = 0;
+    if (pcap_dump_flush(dumper_) != 0) fail(std::string("flush failed: ") + std::strerror(errno ? errno : EIO));
+}
+
+void pcap_capture::close() {
+    if (!is_open()) return;
+    flush();   // on failure flush() has released the file already
+    release_file();
+}
+
+void pcap_capture::release_file() {
+    if (dumper_) pcap_dump_close(dumper_);
+    if (pcap_) pcap_close(pcap_);
+    dumper_ = nullptr;
+    pcap_ = nullptr;
+    // Anything still pending can no longer be written.
+    for (record* r : heap_) free_.push_back(r);
+    heap_.clear();
+}
+
+void pcap_capture::fail(const std::string& reason) {
+    release_file();
+    throw std::runtime_error("pcap capture " + path_ + ": " + reason);
+}
+
+} // namespace tte::traces

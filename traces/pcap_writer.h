@@ -1,0 +1,107 @@
+#pragma once
+// pcap capture of the frames seen at one port, or at all ports, of one device.
+//
+// Timestamp convention: every record carries the instant the FIRST bit of the frame (the
+// start of the preamble) is on the wire at the captured port — for a transmission the
+// instant it starts leaving the port (on_transmit's first_bit), for a reception the instant
+// it starts arriving (on_receive's first_bit). Picoseconds are truncated to nanoseconds: the
+// file is a nanosecond-precision pcap (magic 0xa1b23c4d), so ts.tv_usec holds nanoseconds.
+//
+// Records are the bytes of tte::encode_frame: destination MAC to FCS inclusive, no
+// preamble/SFD; caplen = len = frame size incl. the 4-byte FCS. Link type DLT_EN10MB.
+//
+// Ordering: a reception is reported at its last bit, i.e. up to one frame wire time after
+// its timestamp, so reports arrive out of timestamp order. Records wait in a small reorder
+// buffer and are written only once they are older than (time of the latest hook − horizon);
+// the caller passes horizon = the longest frame wire time on the slowest captured link
+// (tte::frame_wire_time(max_frame_bytes, slowest rate)). File timestamps are then
+// non-decreasing; a record that would break that (horizon too small) throws logic_error.
+//
+// Preemption: on_abort removes the pending record of the aborted transmission (same port,
+// same frame object, same first_bit), so a preempted frame never appears in the capture;
+// the peer never receives it either, so the capture shows exactly the frames that made it.
+//
+// Errors opening or writing the file throw std::runtime_error naming the file and the
+// reason. Hooks after close() are ignored.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ttethernet/core/observer.h"
+
+// libpcap's handle types (pcap_t, pcap_dumper_t), declared here to keep pcap.h out of users.
+struct pcap;
+struct pcap_dumper;
+
+namespace tte::traces {
+
+class pcap_capture : public tte::network_observer {
+  public:
+    // Captures port `port` of device `device` (indices as in `names`), or every port of the
+    // device when `port` is empty. Throws std::invalid_argument for an unknown device/port or
+    // a negative horizon, std::runtime_error if the file cannot be created.
+    pcap_capture(const std::string& path, const network_names& names, std::uint16_t device,
+                 std::optional<std::uint16_t> port, ps_t reorder_horizon);
+    ~pcap_capture() override;   // close(); errors are lost here, call close() to see them
+    pcap_capture(const pcap_capture&) = delete;
+    pcap_capture& operator=(const pcap_capture&) = delete;
+
+    void on_transmit(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) override;
+    void on_abort(port_id at, const frame& f, ps_t first_bit, ps_t when) override;
+    void on_receive(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) override;
+    void on_drop(port_id at, const frame& f, drop_reason why, ps_t when) override;
+    void on_deliver(std::uint16_t device, const frame& f, ps_t when) override;
+
+    // Writes every pending record and flushes the file. Meant for the end of a run: after a
+    // mid-run flush, a reception already in progress when it was called may start before the
+    // last record written, and its report then throws logic_error like a too-short horizon.
+    void flush();
+    // flush(), then closes the file. Idempotent.
+    void close();
+
+    const std::string& path() const { return path_; }
+    bool is_open() const { return dumper_ != nullptr; }
+    std::uint64_t records_written() const { return written_; }
+    std::size_t records_pending() const { return heap_.size(); }
+    std::uint64_t transmissions_aborted() const { return aborted_; }
+    // Records in the pool (pending + free): stops growing once the capture is warm.
+    std::size_t records_allocated() const { return storage_.size(); }
+
+  private:
+    struct record;
+
+    bool captures(port_id at) const;
+    void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit);
+    record* take_free_record();
+    void advance(ps_t event_time);
+    void write_older_than(ps_t limit);
+    void write_oldest();
+    void write_record(const record& r);
+    void check_file_error(const char* doing);
+    void release_file();
+    [[noreturn]] void fail(const std::string& reason);
+
+    std::string path_;
+    std::uint16_t device_;
+    std::optional<std::uint16_t> port_;
+    ps_t horizon_;
+
+    ::pcap* pcap_ = nullptr;           // pcap_t, "dead" handle that only formats records
+    ::pcap_dumper* dumper_ = nullptr;  // pcap_dumper_t
+
+    // Reorder buffer: a min-heap of pooled records on (timestamp, insertion sequence).
+    // Records are recycled through free_, so a warm capture allocates nothing per frame.
+    std::vector<std::unique_ptr<record>> storage_;
+    std::vector<record*> free_;
+    std::vector<record*> heap_;
+    std::uint64_t next_sequence_ = 0;
+
+    ps_t now_ = 0;                     // latest hook time seen
+    ps_t last_written_ = 0;            // timestamp of the last record written
+    std::uint64_t written_ = 0;
+    std::uint64_t aborted_ = 0;
+};
+
+} // namespace tte::traces

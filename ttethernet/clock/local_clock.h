@@ -1,0 +1,37 @@
+#pragma once
+// A device's local clock as a mapping between simulation time and local time (paper
+// §3.1.2, design.md "Time"): it never ticks. Local time is piecewise linear in simulation
+// time: local(t) = base_local + (t - base_sim) * (1 + drift), with the drift given in
+// parts per billion. A perfect clock has drift 0 and offset 0.
+//
+// Devices schedule actions in local time and convert to simulation time with sim_at();
+// the synchronisation service (a later issue) corrects the clock through correct().
+#include <cstdint>
+
+#include "ttethernet/core/time.h"
+
+namespace tte {
+
+class local_clock {
+  public:
+    local_clock() = default;
+    explicit local_clock(std::int64_t drift_ppb) : drift_ppb_(drift_ppb) {}
+
+    // Local time at simulation time `sim` (>= the last correction).
+    ps_t local_at(ps_t sim) const;
+    // Earliest simulation time at which the local time is >= `local`.
+    ps_t sim_at(ps_t local) const;
+    ps_t local_now() const { return local_at(now_ps()); }
+
+    // Step the local time by `delta` at simulation time `sim` (state correction).
+    void correct(ps_t sim, ps_t delta);
+    std::int64_t drift_ppb() const { return drift_ppb_; }
+
+  private:
+    static constexpr std::int64_t billion = 1'000'000'000;
+    ps_t base_sim_ = 0;
+    ps_t base_local_ = 0;
+    std::int64_t drift_ppb_ = 0;
+};
+
+} // namespace tte

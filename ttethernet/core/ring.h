@@ -1,0 +1,64 @@
+#pragma once
+// A growable FIFO ring buffer. Unlike std::deque it keeps its storage when drained, so a
+// queue on the frame path stops allocating once it has reached its working size.
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace tte {
+
+template <typename T>
+class ring {
+  public:
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    T& front() { return buf_[head_]; }
+    const T& front() const { return buf_[head_]; }
+    T& back() { return buf_[index(size_ - 1)]; }
+    T& operator[](std::size_t i) { return buf_[index(i)]; }
+    const T& operator[](std::size_t i) const { return buf_[index(i)]; }
+
+    void push_back(T v) {
+        if (size_ == buf_.size()) grow();
+        buf_[index(size_)] = std::move(v);
+        ++size_;
+    }
+    void push_front(T v) {
+        if (size_ == buf_.size()) grow();
+        head_ = head_ == 0 ? buf_.size() - 1 : head_ - 1;
+        buf_[head_] = std::move(v);
+        ++size_;
+    }
+    T pop_front() {
+        T v = std::move(buf_[head_]);
+        buf_[head_] = T{};
+        head_ = index(1);
+        --size_;
+        return v;
+    }
+    T pop_back() {
+        T v = std::move(back());
+        back() = T{};
+        --size_;
+        return v;
+    }
+    // Removes element i (0 = front), keeping the order of the rest.
+    void erase(std::size_t i) {
+        for (std::size_t k = i; k + 1 < size_; ++k) (*this)[k] = std::move((*this)[k + 1]);
+        pop_back();
+    }
+
+  private:
+    std::size_t index(std::size_t i) const { return (head_ + i) % buf_.size(); }
+    void grow() {
+        std::vector<T> bigger(buf_.empty() ? 8 : buf_.size() * 2);
+        for (std::size_t i = 0; i < size_; ++i) bigger[i] = std::move((*this)[i]);
+        buf_ = std::move(bigger);
+        head_ = 0;
+    }
+    std::vector<T> buf_;
+    std::size_t head_ = 0;
+    std::size_t size_ = 0;
+};
+
+} // namespace tte

@@ -1,0 +1,96 @@
+#pragma once
+// The TTEthernet controller of a node (an end system) with one port.
+//
+// Sending: TT VLs are dispatched at their offset in every period of the local clock
+// (execSched of paper Table 1); RC VLs are produced by the application every `interval`
+// and shaped by the port to one frame per BAG; BE flows are generated with fixed or
+// uniformly drawn gaps. Receiving: TT frames are checked against their receive window
+// (one frame per period), RC frames against the policing gap BAG - jitter, BE frames
+// against the own MAC address; accepted frames are delivered to the host (observer).
+//
+// Applications (the RTOS of a later issue) will hand frames over through the host
+// interface; for now the traffic comes from the VL/flow configuration.
+#include <cstdint>
+#include <vector>
+
+#include "ttethernet/core/random.h"
+#include "ttethernet/device/tte_device.h"
+
+namespace tte {
+
+struct es_tt_send {
+    std::uint16_t id = 0;
+    ps_t period = 0;
+    ps_t offset = 0;
+    std::uint32_t size = 0;
+};
+struct es_rc_send {
+    std::uint16_t id = 0;
+    ps_t bag = 0;
+    ps_t interval = 0;   // application production interval
+    ps_t start = 0;
+    std::uint32_t size = 0;
+    std::uint8_t priority = 0;
+    std::uint32_t capacity = 16;
+};
+struct es_be_flow {
+    std::uint16_t flow = 0;
+    mac_address dst;
+    std::uint32_t size = 0;
+    ps_t interval_min = 0, interval_max = 0;   // fixed when equal
+    ps_t start = 0;
+};
+struct es_tt_receive {
+    std::uint16_t id = 0;
+    ps_t period = 0;
+    ps_t window_start = 0, window_end = 0;
+};
+struct es_rc_receive {
+    std::uint16_t id = 0;
+    ps_t min_gap = 0;   // BAG - jitter
+};
+
+struct end_system_params {
+    mac_address mac;
+    ct_filter ct;
+    std::uint64_t seed = 1;   // BE gap draws: stream (seed, device name / flow)
+    std::vector<es_tt_send> tt_send;
+    std::vector<es_rc_send> rc_send;
+    std::vector<es_be_flow> be_flows;
+    std::vector<es_tt_receive> tt_receive;
+    std::vector<es_rc_receive> rc_receive;
+};
+
+class end_system : public tte_device {
+  public:
+    end_system(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
+               const end_system_params& p);
+
+    // Elaboration: the single port must be added (add_port) before the simulation starts.
+    void receive(std::uint16_t port, frame_ref f, ps_t first_bit, ps_t last_bit) override;
+
+  private:
+    enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce };
+    void start_of_simulation() override;
+    void on_action(ps_t local_time, action& a) override;
+    frame_ref make_frame(traffic_class cls, std::uint16_t vl, std::uint32_t seq, std::uint32_t size);
+    ps_t draw_gap(std::size_t flow);
+
+    end_system_params params_;
+    std::vector<std::uint32_t> tt_seq_, rc_seq_, be_seq_;
+    std::vector<int> rc_queue_;                  // port queue index per RC VL
+    std::vector<random_stream> be_rng_;
+    // Receive state, sorted by CT-ID for binary search.
+    struct tt_rx_state {
+        es_tt_receive cfg;
+        std::int64_t last_period = INT64_MIN;
+    };
+    struct rc_rx_state {
+        es_rc_receive cfg;
+        ps_t last_accept = INT64_MIN;
+    };
+    std::vector<tt_rx_state> tt_rx_;
+    std::vector<rc_rx_state> rc_rx_;
+};
+
+} // namespace tte

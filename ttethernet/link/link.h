@@ -1,0 +1,51 @@
+#pragma once
+// A full-duplex Ethernet link: two independent one-way halves (gem5 EtherLink, ns-3
+// channel). Each half owns the propagation delay and the in-flight frames and has one
+// event armed for the head frame: one event per frame per hop.
+#include <cstdint>
+#include <string>
+
+#include <systemc>
+
+#include "ttethernet/core/ring.h"
+#include "ttethernet/link/eth_protocol.h"
+
+namespace tte {
+
+struct link_params {
+    std::uint64_t rate_bps = 100'000'000;
+    ps_t propagation = 0;
+};
+
+class link_half : public sc_core::sc_module, private eth_receiver_if, private eth_sender_if {
+  public:
+    SC_HAS_PROCESS(link_half);
+    eth_target_socket in;       // bound by the transmitting port
+    eth_initiator_socket out;   // bound to the receiving port
+
+    link_half(sc_core::sc_module_name name, const link_params& p);
+    std::uint64_t activations() const { return activations_; }
+
+  private:
+    struct in_flight {
+        ps_t last_bit_arrival = 0;
+        eth_transaction txn;
+    };
+    void b_transport(eth_transaction& txn, sc_core::sc_time& delay) override;
+    void deliver();
+    void arm_head();
+
+    link_params params_;
+    ring<in_flight> flight_;
+    sc_core::sc_event head_arrives_;
+    std::uint64_t activations_ = 0;
+};
+
+class link : public sc_core::sc_module {
+  public:
+    link_half a_to_b;
+    link_half b_to_a;
+    link(sc_core::sc_module_name name, const link_params& p);
+};
+
+} // namespace tte

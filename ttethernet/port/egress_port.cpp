@@ -1,0 +1,232 @@
+#include "ttethernet/port/egress_port.h"
+
+#include <algorithm>
+
+namespace tte {
+
+const char* to_string(integration_policy p) {
+    switch (p) {
+    case integration_policy::timely_block: return "timely_block";
+    case integration_policy::shuffling: return "shuffling";
+    case integration_policy::preemption: return "preemption";
+    }
+    return "?";
+}
+
+egress_port::egress_port(sc_core::sc_module_name name, const port_params& p, port_id id, frame_receiver& owner,
+                         const local_clock& clock, bool source_port)
+    : sc_core::sc_module(name), tx("tx"), rx("rx"), params_(p), id_(id), owner_(owner), clock_(clock),
+      source_port_(source_port) {
+    tx.bind(static_cast<eth_sender_if&>(*this));
+    rx.bind(static_cast<eth_receiver_if&>(*this));
+    SC_METHOD(service);
+    sensitive << wake_;
+    dont_initialize();
+}
+
+void egress_port::send_tt(frame_ref f) {
+    tt_q_.push_back(std::move(f));
+    try_start();
+}
+
+bool egress_port::enqueue_pcf(frame_ref f) {
+    if (pcf_q_.size() >= params_.pcf_capacity) return false;
+    pcf_q_.push_back(std::move(f));
+    try_start();
+    return true;
+}
+
+int egress_port::add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t capacity) {
+    rc_queue q;
+    q.bag = bag;
+    q.priority = priority;
+    q.capacity = capacity;
+    rc_.push_back(std::move(q));
+    return static_cast<int>(rc_.size() - 1);
+}
+
+bool egress_port::enqueue_rc(int queue, frame_ref f) {
+    rc_queue& q = rc_[static_cast<std::size_t>(queue)];
+    if (q.fifo.size() >= q.capacity) return false;
+    q.fifo.push_back({arrivals_++, std::move(f)});
+    try_start();
+    return true;
+}
+
+bool egress_port::enqueue_be(frame_ref f) {
+    if (be_q_.size() >= params_.be_capacity) return false;
+    be_q_.push_back(std::move(f));
+    try_start();
+    return true;
+}
+
+bool egress_port::has_pending() const {
+    if (!tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty()) return true;
+    for (const auto& q : rc_)
+        if (!q.fifo.empty()) return true;
+    return false;
+}
+
+void egress_port::arm(ps_t at) {
+    const ps_t now = now_ps();
+    if (at < now) at = now;
+    if (armed_at_ <= at && armed_at_ >= now) return;   // an earlier wake-up is pending already
+    armed_at_ = at;
+    wake_.notify(to_sc(at - now));
+}
+
+void egress_port::service() {
+    ++activations_;
+    armed_at_ = never;
+    try_start();
+}
+
+ps_t egress_port::free_until(ps_t now, ps_t& resume) const {
+    resume = never;
+    if (params_.policy != integration_policy::timely_block || params_.tt_slots.empty()) return never;
+    const ps_t cycle = params_.cluster_cycle;
+    const ps_t local = clock_.local_at(now);
+    const ps_t cycle_start = local - local % cycle;
+    const ps_t phase = local - cycle_start;
+    const auto& slots = params_.tt_slots;
+    // First reservation that has not ended at `phase`.
+    auto it = std::upper_bound(slots.begin(), slots.end(), phase,
+                               [](ps_t p, const tt_reservation& r) { return p < r.start + r.length; });
+    ps_t next_start;
+    ps_t next_end;
+    if (it == slots.end()) {
+        next_start = cycle_start + cycle + slots.front().start;
+        next_end = next_start + slots.front().length;
+    } else {
+        next_start = cycle_start + it->start;
+        next_end = next_start + it->length;
+    }
+    resume = clock_.sim_at(next_end);
+    if (next_start <= local) return now;   // inside a reservation: no room at all
+    return clock_.sim_at(next_start);
+}
+
+void egress_port::try_start() {
+    const ps_t now = now_ps();
+    if (now < busy_until_) {
+        const bool lower_in_progress =
+            current_ && current_from_ != source::tt && now < current_last_bit_;
+        if (params_.policy == integration_policy::preemption && !tt_q_.empty() && lower_in_progress) {
+            preempt(now);
+        }
+        arm(busy_until_);
+        return;
+    }
+    current_.reset();
+    if (!tt_q_.empty()) {
+        start(tt_q_.pop_front(), source::tt, -1);
+        return;
+    }
+
+    ps_t resume = never;
+    const ps_t gap_end = free_until(now, resume);
+    const ps_t margin = params_.timely_block_margin;
+    auto fits = [&](const frame_ref& f) {
+        return gap_end == never || now + frame_slot_time(f->size, params_.rate_bps) + margin <= gap_end;
+    };
+    ps_t wake = never;
+    bool blocked = false;
+
+    if (!pcf_q_.empty()) {
+        if (fits(pcf_q_.front())) {
+            start(pcf_q_.pop_front(), source::pcf, -1);
+            return;
+        }
+        blocked = true;
+    }
+    // RC: the eligible queue head with the best (priority, arrival order) that fits.
+    int best = -1;
+    for (std::size_t i = 0; i < rc_.size(); ++i) {
+        const rc_queue& q = rc_[i];
+        if (q.fifo.empty()) continue;
+        const ps_t eligible = q.last_start == -never ? -never : q.last_start + q.bag;
+        if (eligible > now) {
+            wake = std::min(wake, eligible);
+            continue;
+        }
+        if (!fits(q.fifo.front().second)) {
+            blocked = true;
+            continue;
+        }
+        if (best < 0) {
+            best = static_cast<int>(i);
+            continue;
+        }
+        const rc_queue& b = rc_[static_cast<std::size_t>(best)];
+        if (q.priority < b.priority || (q.priority == b.priority && q.fifo.front().first < b.fifo.front().first))
+            best = static_cast<int>(i);
+    }
+    if (best >= 0) {
+        start(rc_[static_cast<std::size_t>(best)].fifo.pop_front().second, source::rc, best);
+        return;
+    }
+    if (!be_q_.empty()) {
+        if (fits(be_q_.front())) {
+            start(be_q_.pop_front(), source::be, -1);
+            return;
+        }
+        blocked = true;
+    }
+    if (blocked) wake = std::min(wake, resume);
+    if (wake != never) arm(wake);
+}
+
+void egress_port::start(frame_ref f, source from, int rc_index) {
+    const ps_t now = now_ps();
+    if (source_port_) f->source_tx = now;
+    const ps_t wire = frame_wire_time(f->size, params_.rate_bps);
+    current_from_ = from;
+    current_rc_ = rc_index;
+    current_first_ = now;
+    current_last_bit_ = now + wire;
+    busy_until_ = now + frame_slot_time(f->size, params_.rate_bps);
+    if (from == source::rc) {
+        rc_queue& q = rc_[static_cast<std::size_t>(rc_index)];
+        q.last_start_before = q.last_start;
+        q.last_start = now;
+    }
+    eth_transaction txn{eth_command::start, f, now};
+    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+    tx->b_transport(txn, zero);
+    if (observer_) observer_->on_transmit(id_, *f, now, now + wire);
+    current_ = std::move(f);
+    if (has_pending()) arm(busy_until_);
+}
+
+void egress_port::preempt(ps_t now) {
+    eth_transaction txn{eth_command::abort, current_, current_first_};
+    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+    tx->b_transport(txn, zero);
+    if (observer_) observer_->on_abort(id_, *current_, current_first_, now);
+    // The aborted frame goes back to the head of its queue and is sent again whole.
+    switch (current_from_) {
+    case source::pcf: pcf_q_.push_front(current_); break;
+    case source::be: be_q_.push_front(current_); break;
+    case source::rc: {
+        rc_queue& q = rc_[static_cast<std::size_t>(current_rc_)];
+        q.last_start = q.last_start_before;
+        q.fifo.push_front({0, current_});
+        break;
+    }
+    case source::tt:
+    case source::none: break;
+    }
+    current_.reset();
+    current_from_ = source::none;
+    // The cut frame is followed by an inter-frame gap before the TT frame may start.
+    busy_until_ = now + byte_time(ifg_bytes, params_.rate_bps);
+}
+
+void egress_port::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
+    const ps_t now = now_ps();
+    const ps_t first_bit = now - frame_wire_time(txn.frame->size, params_.rate_bps);
+    if (observer_) observer_->on_receive(id_, *txn.frame, first_bit, now);
+    owner_.receive(id_.port, std::move(txn.frame), first_bit, now);
+}
+
+} // namespace tte

@@ -1,0 +1,128 @@
+#pragma once
+// One port of a TTEthernet device: the transmitter with its queues and the receiver.
+//
+// Egress arbitration is TT > PCF > RC > BE (as6802.md §6.1). TT frames are handed over at
+// their scheduled instant (send_tt) and go out at once when the port is free. How TT meets
+// the event-triggered classes is the port's integration policy (as6802.md §6.4):
+//  - timely block: a PCF/RC/BE frame starts only if it ends, IFG and margin included,
+//    before the next TT reservation of this port; TT latency is therefore constant;
+//  - shuffling: a TT frame waits for the frame in progress (at most one maximum frame);
+//  - preemption: a TT frame aborts a lower-class frame in progress; after an IFG the TT
+//    frame goes out and the aborted frame is later sent again whole.
+// RC frames are shaped per VL: one frame per BAG at most (bag 0 = no shaping).
+// The port has no process of its own for idle time: it arms its wake-up event only when
+// something is queued, so an idle port costs nothing.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <systemc>
+
+#include "ttethernet/clock/local_clock.h"
+#include "ttethernet/core/observer.h"
+#include "ttethernet/core/ring.h"
+#include "ttethernet/link/eth_protocol.h"
+
+namespace tte {
+
+enum class integration_policy : std::uint8_t { timely_block, shuffling, preemption };
+const char* to_string(integration_policy p);
+
+// A TT transmission window of this port, in local time within the cluster cycle.
+struct tt_reservation {
+    ps_t start = 0;
+    ps_t length = 0;   // frame slot time incl. IFG
+};
+
+struct port_params {
+    std::uint64_t rate_bps = 100'000'000;
+    integration_policy policy = integration_policy::timely_block;
+    ps_t timely_block_margin = 0;
+    std::uint32_t be_capacity = 256;     // frames
+    std::uint32_t pcf_capacity = 16;     // frames
+    ps_t cluster_cycle = 0;              // 0: no TT on this port
+    std::vector<tt_reservation> tt_slots;   // sorted, non-overlapping, within [0, cluster_cycle)
+};
+
+// What a port hands received frames to (its device).
+class frame_receiver {
+  public:
+    virtual ~frame_receiver() = default;
+    virtual void receive(std::uint16_t port, frame_ref f, ps_t first_bit, ps_t last_bit) = 0;
+};
+
+class egress_port : public sc_core::sc_module, private eth_receiver_if, private eth_sender_if {
+  public:
+    SC_HAS_PROCESS(egress_port);
+    eth_initiator_socket tx;
+    eth_target_socket rx;
+
+    // `source_port`: the port of an end system, which stamps frame.source_tx when it sends.
+    egress_port(sc_core::sc_module_name name, const port_params& p, port_id id, frame_receiver& owner,
+                const local_clock& clock, bool source_port);
+
+    void set_observer(network_observer* o) { observer_ = o; }
+
+    // Hand a TT frame over at its scheduled send instant.
+    void send_tt(frame_ref f);
+    // Queue a PCF; false (frame not taken) when the queue is full.
+    bool enqueue_pcf(frame_ref f);
+    // Declare an RC VL on this port; returns its queue index.
+    int add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t capacity);
+    bool enqueue_rc(int queue, frame_ref f);
+    bool enqueue_be(frame_ref f);
+
+    const port_params& params() const { return params_; }
+    port_id id() const { return id_; }
+    std::uint64_t activations() const { return activations_; }
+
+  private:
+    static constexpr ps_t never = std::numeric_limits<ps_t>::max();
+    struct rc_queue {
+        ps_t bag = 0;
+        std::uint8_t priority = 0;
+        std::uint32_t capacity = 0;
+        ps_t last_start = -never;
+        ps_t last_start_before = -never;   // restored when a preempted frame is requeued
+        ring<std::pair<std::uint64_t, frame_ref>> fifo;   // (arrival order, frame)
+    };
+    enum class source : std::uint8_t { none, tt, pcf, rc, be };
+
+    void service();
+    void try_start();
+    void start(frame_ref f, source from, int rc_index);
+    void preempt(ps_t now);
+    void arm(ps_t at);
+    bool has_pending() const;
+    // End (sim time) of the free gap before the next TT reservation at `now`; `resume` gets
+    // the instant the port may reconsider when the gap is too short.
+    ps_t free_until(ps_t now, ps_t& resume) const;
+    // The link delivers a frame at its last bit.
+    void b_transport(eth_transaction& txn, sc_core::sc_time& delay) override;
+
+    port_params params_;
+    port_id id_;
+    frame_receiver& owner_;
+    const local_clock& clock_;
+    bool source_port_;
+    network_observer* observer_ = nullptr;
+
+    ring<frame_ref> tt_q_;
+    ring<frame_ref> pcf_q_;
+    std::vector<rc_queue> rc_;
+    ring<frame_ref> be_q_;
+    std::uint64_t arrivals_ = 0;
+
+    ps_t busy_until_ = 0;        // transmitter free again (after the IFG)
+    frame_ref current_;          // frame in transmission (for preemption)
+    source current_from_ = source::none;
+    int current_rc_ = -1;
+    ps_t current_first_ = 0;
+    ps_t current_last_bit_ = 0;
+
+    sc_core::sc_event wake_;
+    ps_t armed_at_ = never;
+    std::uint64_t activations_ = 0;
+};
+
+} // namespace tte

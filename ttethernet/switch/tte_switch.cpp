@@ -1,0 +1,121 @@
+#include "ttethernet/switch/tte_switch.h"
+
+#include <algorithm>
+
+#include "ttethernet/schedule/tt_window.h"
+
+namespace tte {
+
+tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
+                       const switch_params& p)
+    : tte_device(name, index, pool, clock, /*end_system=*/false), params_(p) {
+    std::sort(params_.tt.begin(), params_.tt.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    tt_state_.resize(params_.tt.size());
+    rc_state_.resize(params_.rc.size());
+    for (const auto& [mac, port] : params_.static_table) learn(mac, port);
+    SC_METHOD(release_delayed);
+    sensitive << pipeline_head_;
+    dont_initialize();
+}
+
+void tte_switch::start_of_simulation() {
+    for (std::size_t i = 0; i < params_.rc.size(); ++i) {
+        const sw_rc_vl& vl = params_.rc[i];
+        for (std::uint16_t p : vl.egress)
+            rc_state_[i].queue.push_back(port(p).add_rc_queue(vl.egress_bag, vl.priority, vl.capacity));
+    }
+}
+
+void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {
+    const ps_t local = clock_.local_at(last_bit);
+    if (!params_.ct.is_critical(f->dst)) {
+        if (params_.learning) learn(f->src, in_port);
+        const ps_t ready = last_bit + params_.technology_latency;
+        pipeline_.push_back({ready, std::move(f), -1, in_port});
+        if (pipeline_.size() == 1) pipeline_head_.notify(to_sc(ready - now_ps()));
+        return;
+    }
+    const std::uint16_t id = f->dst.ct_id_field();
+    auto tt = std::lower_bound(params_.tt.begin(), params_.tt.end(), id, [](auto& v, std::uint16_t x) { return v.id < x; });
+    if (tt != params_.tt.end() && tt->id == id)
+        return receive_tt(static_cast<std::size_t>(tt - params_.tt.begin()), in_port, std::move(f), local);
+    auto rc = std::lower_bound(params_.rc.begin(), params_.rc.end(), id, [](auto& v, std::uint16_t x) { return v.id < x; });
+    if (rc != params_.rc.end() && rc->id == id)
+        return receive_rc(static_cast<std::size_t>(rc - params_.rc.begin()), in_port, std::move(f), local);
+    drop(in_port, *f, drop_reason::unknown_ct_id);
+}
+
+void tte_switch::receive_tt(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
+    const sw_tt_vl& vl = params_.tt[i];
+    const auto k = tt_period_of_arrival(local, vl.period, vl.window_start, vl.window_end);
+    if (!k) return drop(in_port, *f, drop_reason::tt_outside_window);
+    if (*k == tt_state_[i].last_period) return drop(in_port, *f, drop_reason::tt_duplicate);
+    tt_state_[i].last_period = *k;
+    const ps_t period_start = *k * vl.period;
+    for (const auto& [out, send] : vl.egress) at_local(period_start + send, {tt_send, out, f, 0});
+}
+
+void tte_switch::receive_rc(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
+    const sw_rc_vl& vl = params_.rc[i];
+    rc_state& st = rc_state_[i];
+    if (st.last_accept != INT64_MIN && local - st.last_accept < vl.min_gap)
+        return drop(in_port, *f, drop_reason::rc_policing);
+    st.last_accept = local;
+    const ps_t ready = now_ps() + params_.technology_latency;
+    pipeline_.push_back({ready, std::move(f), static_cast<std::int32_t>(i), in_port});
+    if (pipeline_.size() == 1) pipeline_head_.notify(to_sc(ready - now_ps()));
+}
+
+void tte_switch::on_action(ps_t /*local_time*/, action& a) {
+    if (a.kind == tt_send) port(a.index).send_tt(std::move(a.frame));
+}
+
+void tte_switch::release_delayed() {
+    const ps_t now = now_ps();
+    while (!pipeline_.empty() && pipeline_.front().ready <= now) {
+        delayed d = pipeline_.pop_front();
+        if (d.rc_vl < 0) {
+            forward_be(d.in_port, std::move(d.frame));
+            continue;
+        }
+        const sw_rc_vl& vl = params_.rc[static_cast<std::size_t>(d.rc_vl)];
+        const rc_state& st = rc_state_[static_cast<std::size_t>(d.rc_vl)];
+        for (std::size_t e = 0; e < vl.egress.size(); ++e)
+            if (!port(vl.egress[e]).enqueue_rc(st.queue[e], d.frame)) drop(vl.egress[e], *d.frame, drop_reason::queue_full);
+    }
+    if (!pipeline_.empty()) pipeline_head_.notify(to_sc(pipeline_.front().ready - now));
+}
+
+void tte_switch::forward_be(std::uint16_t in_port, frame_ref f) {
+    const int out = f->dst == mac_address::broadcast() ? -1 : learned_port(f->dst);
+    if (out >= 0) {
+        // A destination behind the ingress port: the frame does not leave again (IEEE 802.1D filtering).
+        if (out == in_port) return drop(in_port, *f, drop_reason::no_route);
+        if (!port(static_cast<std::size_t>(out)).enqueue_be(f)) drop(static_cast<std::uint16_t>(out), *f, drop_reason::queue_full);
+        return;
+    }
+    bool sent = false;
+    for (std::uint16_t p = 0; p < port_count(); ++p) {
+        if (p == in_port) continue;
+        sent = true;
+        if (!port(p).enqueue_be(f)) drop(p, *f, drop_reason::queue_full);
+    }
+    if (!sent) drop(in_port, *f, drop_reason::no_route);
+}
+
+int tte_switch::learned_port(const mac_address& m) const {
+    const std::uint64_t key = m.to_u64();
+    auto it = std::lower_bound(mac_table_.begin(), mac_table_.end(), key, [](auto& e, std::uint64_t k) { return e.first < k; });
+    return it != mac_table_.end() && it->first == key ? it->second : -1;
+}
+
+void tte_switch::learn(const mac_address& m, std::uint16_t port) {
+    if (m.is_multicast()) return;
+    const std::uint64_t key = m.to_u64();
+    auto it = std::lower_bound(mac_table_.begin(), mac_table_.end(), key, [](auto& e, std::uint64_t k) { return e.first < k; });
+    if (it != mac_table_.end() && it->first == key) it->second = port;
+    else mac_table_.insert(it, {key, port});
+}
+
+} // namespace tte

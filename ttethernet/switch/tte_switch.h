@@ -1,0 +1,84 @@
+#pragma once
+// A TTEthernet switch: store-and-forward with a constant technology latency.
+//
+// TT: a frame is accepted if it arrives inside its VL's receive window (one per period);
+// it is then sent on each egress port at that port's scheduled send offset of the same
+// period. RC: a frame is accepted if its gap to the last accepted frame of its VL is at
+// least BAG - jitter (policing), then queued after the technology latency on each egress
+// port, where the port shapes it to the VL's BAG again. BE: learning (or static)
+// forwarding after the technology latency, flooding unknown destinations.
+// Every frame not forwarded is reported as a drop with its reason.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "ttethernet/core/ring.h"
+#include "ttethernet/device/tte_device.h"
+
+namespace tte {
+
+struct sw_tt_vl {
+    std::uint16_t id = 0;
+    ps_t period = 0;
+    ps_t window_start = 0, window_end = 0;
+    std::vector<std::pair<std::uint16_t, ps_t>> egress;   // (port, send offset from the period start)
+};
+struct sw_rc_vl {
+    std::uint16_t id = 0;
+    ps_t min_gap = 0;              // policing: BAG - jitter
+    ps_t egress_bag = 0;           // shaping on the egress ports
+    std::uint8_t priority = 0;
+    std::uint32_t capacity = 16;
+    std::vector<std::uint16_t> egress;
+};
+
+struct switch_params {
+    ct_filter ct;
+    ps_t technology_latency = 8 * ps_per_us;
+    bool learning = true;
+    std::vector<std::pair<mac_address, std::uint16_t>> static_table;   // used when !learning
+    std::vector<sw_tt_vl> tt;
+    std::vector<sw_rc_vl> rc;
+};
+
+class tte_switch : public tte_device {
+  public:
+    SC_HAS_PROCESS(tte_switch);
+    tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
+               const switch_params& p);
+    void receive(std::uint16_t port, frame_ref f, ps_t first_bit, ps_t last_bit) override;
+
+  private:
+    enum kind : std::uint32_t { tt_send };
+    void start_of_simulation() override;
+    void on_action(ps_t local_time, action& a) override;
+    void receive_tt(std::size_t vl, std::uint16_t port, frame_ref f, ps_t local);
+    void receive_rc(std::size_t vl, std::uint16_t port, frame_ref f, ps_t local);
+    void forward_be(std::uint16_t in_port, frame_ref f);
+    void release_delayed();
+    int learned_port(const mac_address& m) const;
+    void learn(const mac_address& m, std::uint16_t port);
+
+    switch_params params_;
+    struct tt_state {
+        std::int64_t last_period = INT64_MIN;
+    };
+    struct rc_state {
+        ps_t last_accept = INT64_MIN;
+        std::vector<int> queue;    // egress port queue index, parallel to sw_rc_vl::egress
+    };
+    std::vector<tt_state> tt_state_;
+    std::vector<rc_state> rc_state_;
+    // Frames in the technology-latency pipeline (constant latency keeps it in time order).
+    struct delayed {
+        ps_t ready = 0;
+        frame_ref frame;
+        std::int32_t rc_vl = -1;   // index into params_.rc, or -1 for BE
+        std::uint16_t in_port = 0;
+    };
+    ring<delayed> pipeline_;
+    sc_core::sc_event pipeline_head_;
+    std::vector<std::pair<std::uint64_t, std::uint16_t>> mac_table_;   // sorted by MAC
+};
+
+} // namespace tte
