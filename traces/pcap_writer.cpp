@@ -45,11 +45,12 @@ void check_indices(const network_names& names, std::uint16_t device, std::option
 } // namespace
 
 pcap_capture::pcap_capture(const std::string& path, const network_names& names, std::uint16_t device,
-                           std::optional<std::uint16_t> port, ps_t reorder_horizon)
-    : path_(path), device_(device), port_(port), horizon_(reorder_horizon) {
+                           std::optional<std::uint16_t> port, ps_t reorder_horizon, std::uint32_t snaplen)
+    : path_(path), device_(device), port_(port), horizon_(reorder_horizon), snaplen_(snaplen) {
     check_indices(names, device, port);
     if (reorder_horizon < 0) throw std::invalid_argument("pcap capture " + path + ": negative reorder horizon");
-    pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, 65535, PCAP_TSTAMP_PRECISION_NANO);
+    pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, snaplen ? static_cast<int>(snaplen) : 65535,
+                                                 PCAP_TSTAMP_PRECISION_NANO);
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
     dumper_ = pcap_dump_open(pcap_, path.c_str());
     if (!dumper_) {
@@ -174,7 +175,7 @@ void pcap_capture::write_record(const record& r) {
     pcap_pkthdr h{};
     h.ts.tv_sec = static_cast<decltype(h.ts.tv_sec)>(ns / 1000000000);
     h.ts.tv_usec = static_cast<decltype(h.ts.tv_usec)>(ns % 1000000000);
-    h.caplen = r.length;
+    h.caplen = snaplen_ && r.length > snaplen_ ? snaplen_ : r.length;
     h.len = r.length;
     pcap_dump(reinterpret_cast<u_char*>(dumper_), &h, r.bytes.data());
     last_written_ = r.timestamp;

@@ -42,8 +42,10 @@ class pcap_capture : public tte::network_observer {
     // Captures port `port` of device `device` (indices as in `names`), or every port of the
     // device when `port` is empty. Throws std::invalid_argument for an unknown device/port or
     // a negative horizon, std::runtime_error if the file cannot be created.
+    // `snaplen` > 0 keeps only the first snaplen bytes of each frame (like tcpdump -s); the
+    // record's original length stays the frame size.
     pcap_capture(const std::string& path, const network_names& names, std::uint16_t device,
-                 std::optional<std::uint16_t> port, ps_t reorder_horizon);
+                 std::optional<std::uint16_t> port, ps_t reorder_horizon, std::uint32_t snaplen = 0);
     ~pcap_capture() override;   // close(); errors are lost here, call close() to see them
     pcap_capture(const pcap_capture&) = delete;
     pcap_capture& operator=(const pcap_capture&) = delete;
@@ -87,6 +89,7 @@ class pcap_capture : public tte::network_observer {
     std::uint16_t device_;
     std::optional<std::uint16_t> port_;
     ps_t horizon_;
+    std::uint32_t snaplen_;
 
     ::pcap* pcap_ = nullptr;           // pcap_t, "dead" handle that only formats records
     ::pcap_dumper* dumper_ = nullptr;  // pcap_dumper_t

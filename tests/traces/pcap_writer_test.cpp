@@ -391,3 +391,28 @@ TEST(pcap_capture_tshark, ethernet_dissector_finds_a_good_fcs) {
 
 } // namespace
 } // namespace tte
+
+namespace tte {
+namespace {
+
+TEST(pcap_capture, snaplen_keeps_the_first_bytes_and_the_original_length) {
+    frame_pool pool;
+    const std::string path = scratch_file("snaplen", "sw0.pcap");
+    auto big = test::be_frame(pool, 1, 1518);
+    auto small = test::be_frame(pool, 2, 64);
+    {
+        pcap_capture cap(path, names, sw0, std::nullopt, horizon, 128);
+        cap.on_transmit({sw0, 0}, *big, 0, wire(*big));
+        cap.on_transmit({sw0, 0}, *small, 200 * ps_per_us, 200 * ps_per_us + wire(*small));
+    }
+    const auto got = read_pcap(path);
+    ASSERT_EQ(got.size(), 2u);
+    auto full = bytes_of(*big);
+    EXPECT_EQ(got[0].original_length, 1518u);
+    EXPECT_EQ(got[0].bytes, std::vector<std::uint8_t>(full.begin(), full.begin() + 128));
+    EXPECT_EQ(got[1].original_length, 64u);
+    EXPECT_EQ(got[1].bytes, bytes_of(*small));   // shorter than the snap length: whole
+}
+
+} // namespace
+} // namespace tte
