@@ -200,16 +200,17 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
     for (std::size_t i = 0; i < devs.size(); ++i) {
         const auto idx = static_cast<std::uint16_t>(i);
         const std::string mname = module_name(devs[i].name);
-        if (devs[i].kind == device_kind::switch_device)
-            devices_.push_back(std::make_unique<tte_switch>(mname.c_str(), idx, pool_, local_clock(), plans[i].sw));
-        else
-            devices_.push_back(std::make_unique<end_system>(mname.c_str(), idx, pool_, local_clock(), plans[i].es));
-        names_.devices[i].name = devs[i].name;
-        names_.devices[i].is_switch = devs[i].kind == device_kind::switch_device;
+        std::vector<tte_device::port_spec> ports;
         for (const auto& p : plans[i].ports) {
-            devices_.back()->add_port(module_name(p.peer), p.params);
+            ports.push_back({module_name(p.peer), p.params});
             names_.devices[i].ports.push_back({p.peer, p.params.rate_bps});
         }
+        if (devs[i].kind == device_kind::switch_device)
+            devices_.push_back(std::make_unique<tte_switch>(mname.c_str(), idx, pool_, local_clock(), ports, plans[i].sw));
+        else
+            devices_.push_back(std::make_unique<end_system>(mname.c_str(), idx, pool_, local_clock(), ports, plans[i].es));
+        names_.devices[i].name = devs[i].name;
+        names_.devices[i].is_switch = devs[i].kind == device_kind::switch_device;
     }
     std::vector<std::size_t> next_port(devs.size(), 0);
     for (std::size_t k = 0; k < s.network.links.size(); ++k) {

@@ -13,7 +13,8 @@ std::string ttesim_binary() { return TTESIM_BINARY; }
 
 std::string scratch_dir(const std::string& name) {
     namespace fs = std::filesystem;
-    const fs::path p = fs::current_path() / "scratch" / name;
+    // Under the build tree, wherever the test is run from.
+    const fs::path p = fs::path(TTESIM_BINARY).parent_path() / "test-scratch" / name;
     fs::remove_all(p);
     fs::create_directories(p);
     return p.string();

@@ -5,18 +5,16 @@
 namespace tte {
 
 tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
-                       bool end_system)
+                       const std::vector<port_spec>& ports, bool end_system)
     : sc_core::sc_module(name), clock_(clock), index_(index), end_system_(end_system), pool_(pool) {
+    for (const port_spec& p : ports) {
+        const port_id id{index_, static_cast<std::uint16_t>(ports_.size())};
+        ports_.push_back(
+            std::make_unique<egress_port>(("port_" + p.peer).c_str(), p.params, id, *this, clock_, end_system_));
+    }
     SC_METHOD(serve_actions);
     sensitive << action_due_;
     dont_initialize();
-}
-
-egress_port& tte_device::add_port(const std::string& peer, const port_params& p) {
-    const port_id id{index_, static_cast<std::uint16_t>(ports_.size())};
-    ports_.push_back(std::make_unique<egress_port>(("port_" + peer).c_str(), p, id, *this, clock_, end_system_));
-    ports_.back()->set_observer(observer_);
-    return *ports_.back();
 }
 
 void tte_device::set_observer(network_observer* o) {

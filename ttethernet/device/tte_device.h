@@ -18,12 +18,15 @@ namespace tte {
 class tte_device : public sc_core::sc_module, public frame_receiver {
   public:
     SC_HAS_PROCESS(tte_device);
-    // `end_system`: its ports stamp frame.source_tx when they send.
+    // One port per entry, named after the device at the other end of its link.
+    struct port_spec {
+        std::string peer;
+        port_params params;
+    };
+    // `end_system`: its ports stamp frame.source_tx when they send. The ports are created
+    // here, inside the device, so that they are its children in the module hierarchy.
     tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
-               bool end_system);
-
-    // Elaboration only. `peer` names the port ("<device>.<peer>" in traces).
-    egress_port& add_port(const std::string& peer, const port_params& p);
+               const std::vector<port_spec>& ports, bool end_system);
     std::size_t port_count() const { return ports_.size(); }
     egress_port& port(std::size_t i) { return *ports_[i]; }
     void set_observer(network_observer* o);

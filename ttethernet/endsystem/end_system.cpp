@@ -9,8 +9,8 @@
 namespace tte {
 
 end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
-                       const end_system_params& p)
-    : tte_device(name, index, pool, clock, /*end_system=*/true), params_(p) {
+                       const std::vector<port_spec>& ports, const end_system_params& p)
+    : tte_device(name, index, pool, clock, ports, /*end_system=*/true), params_(p) {
     tt_seq_.assign(p.tt_send.size(), 0);
     rc_seq_.assign(p.rc_send.size(), 0);
     be_seq_.assign(p.be_flows.size(), 0);

@@ -64,9 +64,8 @@ struct end_system_params {
 class end_system : public tte_device {
   public:
     end_system(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
-               const end_system_params& p);
+               const std::vector<port_spec>& ports, const end_system_params& p);
 
-    // Elaboration: the single port must be added (add_port) before the simulation starts.
     void receive(std::uint16_t port, frame_ref f, ps_t first_bit, ps_t last_bit) override;
 
   private:

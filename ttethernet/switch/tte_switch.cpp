@@ -7,8 +7,8 @@
 namespace tte {
 
 tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
-                       const switch_params& p)
-    : tte_device(name, index, pool, clock, /*end_system=*/false), params_(p) {
+                       const std::vector<port_spec>& ports, const switch_params& p)
+    : tte_device(name, index, pool, clock, ports, /*end_system=*/false), params_(p) {
     std::sort(params_.tt.begin(), params_.tt.end(), [](auto& a, auto& b) { return a.id < b.id; });
     std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
     tt_state_.resize(params_.tt.size());

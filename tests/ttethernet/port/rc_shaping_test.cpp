@@ -1,0 +1,79 @@
+// RC shaping (at most one frame per BAG per VL, as6802.md §6.3) at the sender and again at
+// the switch egress, with an application that produces four times faster than its BAG.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/support/bench.h"
+
+namespace tte {
+namespace {
+
+constexpr ps_t us = ps_per_us;
+
+std::string scenario_text(bool with_be) {
+    std::string s = R"(
+name: rc_shaping
+duration: 19.9 ms
+network:
+  rate: 100 Mbit/s
+  rc_queue: 4
+  devices:
+    - { name: a, kind: end_system }
+    - { name: sw, kind: switch }
+    - { name: b, kind: end_system }
+  links:
+    - { ends: [a, sw], delay: 100 ns }
+    - { ends: [sw, b], delay: 100 ns }
+  virtual_links:
+    - { id: 20, class: RC, from: a, to: [b], bag: 1 ms, jitter: 0 s, interval: 250 us, size: 200 B }
+)";
+    if (with_be) s += "  best_effort:\n    - { from: a, to: b, size: 1518 B, load: 100 % }\n";
+    return s;
+}
+
+std::vector<ps_t> gaps(const std::vector<test::recorder::tx>& tx) {
+    std::vector<ps_t> g;
+    for (std::size_t i = 1; i < tx.size(); ++i) g.push_back(tx[i].first_bit - tx[i - 1].first_bit);
+    return g;
+}
+
+TEST(rc_shaping, backlogged_vl_leaves_sender_and_switch_exactly_one_bag_apart) {
+    test::bench b(scenario_text(false));
+    b.run();
+    const auto from_a = b.rec.sent_by(static_cast<std::uint16_t>(b.device("a")), traffic_class::rc, 20);
+    const auto from_sw = b.rec.sent_by(static_cast<std::uint16_t>(b.device("sw")), traffic_class::rc, 20);
+    // Produced at 0, 250, 500 ... us; sent at 0, 1, 2 ... 19 ms: 20 frames in 19.9 ms.
+    ASSERT_EQ(from_a.size(), 20u);
+    for (std::size_t i = 0; i < from_a.size(); ++i) EXPECT_EQ(from_a[i].first_bit, static_cast<ps_t>(i) * ps_per_ms);
+    for (ps_t g : gaps(from_sw)) EXPECT_EQ(g, ps_per_ms);
+    // 80 produced (0 .. 19.75 ms), 20 sent. The queue of 4 is full from 1.25 ms on: drops at
+    // 1.5 and 1.75 ms, then 3 of every 4 productions per ms for k = 2 .. 19: 2 + 18 * 3 = 56
+    // (whichever of production and send runs first when they fall on the same instant).
+    EXPECT_EQ(b.stats->dropped(traffic_class::rc, drop_reason::queue_full), 56u);
+    EXPECT_EQ(b.stats->dropped(traffic_class::rc, drop_reason::rc_policing), 0u);
+}
+
+TEST(rc_shaping, gaps_never_shrink_below_the_bag_when_best_effort_competes) {
+    test::bench b(scenario_text(true));
+    b.run();
+    const auto from_a = b.rec.sent_by(static_cast<std::uint16_t>(b.device("a")), traffic_class::rc, 20);
+    const auto from_sw = b.rec.sent_by(static_cast<std::uint16_t>(b.device("sw")), traffic_class::rc, 20);
+    ASSERT_GE(from_a.size(), 17u);
+    bool some_later = false;
+    for (const auto& tx : {from_a, from_sw})
+        for (ps_t g : gaps(tx)) {
+            EXPECT_GE(g, ps_per_ms);
+            // RC outranks BE: it waits at most for one BE frame in progress (123.04 us).
+            EXPECT_LT(g, ps_per_ms + 2 * 123'040 * ps_per_ns);
+            some_later |= g > ps_per_ms;
+        }
+    EXPECT_TRUE(some_later) << "BE never delayed RC: the competing load is missing";
+    // Receiver policing (BAG - jitter = 1 ms) accepts every frame the switch shaped.
+    EXPECT_EQ(b.stats->dropped(traffic_class::rc, drop_reason::rc_policing), 0u);
+    EXPECT_EQ(b.rec.delivered_to(static_cast<std::uint16_t>(b.device("b")), traffic_class::rc, 20).size(),
+              from_sw.size());
+}
+
+} // namespace
+} // namespace tte
