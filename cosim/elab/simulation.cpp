@@ -38,6 +38,8 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         std::error_code ec;
         std::filesystem::create_directories(options_.out_dir, ec);
         if (ec) throw std::runtime_error("cannot create output directory '" + options_.out_dir + "': " + ec.message());
+        drops_ = std::make_unique<traces::drop_log>(options_.out_dir + "/drops.csv", top_->names());
+        top_->attach(drops_.get());
         for (const std::string& point : s.traces.pcap) {
             // "device" or "device.peer" (validated by the loader).
             const auto dot = point.find('.');
@@ -91,6 +93,7 @@ run_report simulation::run(std::ostream& log) {
     if (stats_)
         for (int c = 0; c < traffic_class_count; ++c) r.frame_hops += stats_->transmitted(static_cast<traffic_class>(c));
     for (auto& p : pcaps_) p->close();
+    if (drops_) drops_->close();
     write_reports(r);
     return r;
 }

@@ -10,6 +10,7 @@
 
 #include "cosim/elab/network_top.h"
 #include "cosim/scenario/scenario.h"
+#include "traces/drop_log.h"
 #include "traces/latency_stats.h"
 #include "traces/pcap_writer.h"
 
@@ -53,6 +54,7 @@ class simulation {
     std::unique_ptr<network_top> top_;
     std::unique_ptr<traces::latency_stats> stats_;
     std::vector<std::unique_ptr<traces::pcap_capture>> pcaps_;
+    std::unique_ptr<traces::drop_log> drops_;
 };
 
 } // namespace tte::cosim
