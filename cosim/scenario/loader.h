@@ -19,7 +19,8 @@ struct diagnostic {
     int column = 0;
     std::string path;   // key path
     std::string message;
-    // "file:line:column: path: message"
+    // "file:line:column: path: message"; path is "<document>" for problems of the file itself
+    // (syntax errors, a key that is not a name).
     std::string to_string() const;
 };
 

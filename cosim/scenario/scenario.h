@@ -89,6 +89,7 @@ struct be_flow_config {
 
 struct trace_config {
     std::vector<std::string> pcap;        // capture points: "device" or "device.peer" (one port)
+    std::uint32_t snaplen = 0;            // bytes kept per pcap record; 0 = the whole frame
     bool stats = true;                    // per-VL latency statistics (CSV/JSON)
 };
 

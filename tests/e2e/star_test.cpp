@@ -48,8 +48,9 @@ TEST(star, hundred_seconds_deliver_the_reference_frame_counts_and_constant_tt_la
 // Fields of every packet of a capture, one line per packet, tab-separated.
 std::vector<std::vector<std::string>> tshark_fields(const std::string& pcap, const std::string& fields) {
     std::string out;
-    const int rc = run_command("tshark -r '" + pcap + "' -o tte.ct_marker_value:0x03040506 -o tte.ct_mask_value:0xffffffff -T fields " +
-                                   fields + " 2>/dev/null",
+    // tshark's warnings (e.g. about running as root) go to stderr: keep them out of the fields.
+    const int rc = run_command("(tshark -r '" + pcap + "' -o tte.ct_marker_value:0x03040506 -o tte.ct_mask_value:0xffffffff -T fields " +
+                                   fields + " 2>/dev/null)",
                                &out);
     EXPECT_EQ(rc, 0) << out;
     std::vector<std::vector<std::string>> rows;
@@ -63,7 +64,10 @@ TEST(star, pcap_traces_decode_with_tshark_and_show_the_scheduled_one_hop_latency
     const std::string out = scratch_dir("star_pcap");
     std::string log;
     ASSERT_EQ(ttesim("run topologies/star.yaml --quiet --duration '50 ms' --out '" + out + "'", &log), 0) << log;
-    for (const char* point : {"switch1", "node1"}) {
+    // Critical frames in 50 ms. node1 sends VL 100 at 1, 6 .. 46 ms (10) and VL 102 at 2.025 ..
+    // 42.025 ms (5): 15. switch1 sees those 15 arrive, sends VL 100 on to two ports (20) and VL 102
+    // (5), and relays the RC frames produced at 0 .. 49 ms (50 in, 50 out): 140.
+    for (const auto& [point, expected_critical] : {std::pair{"switch1", 140}, std::pair{"node1", 15}}) {
         const std::string file = out + "/" + point + ".pcap";
         const auto rows = tshark_fields(file, "-e frame.time_epoch -e eth.dst -e tte.ctid -e frame.len -e _ws.malformed");
         ASSERT_GT(rows.size(), 100u) << file;
@@ -78,14 +82,15 @@ TEST(star, pcap_traces_decode_with_tshark_and_show_the_scheduled_one_hop_latency
             const bool ct = r[1].rfind("03:04:05:06", 0) == 0;
             if (ct) {
                 ++critical;
-                EXPECT_TRUE(r[2] == "100" || r[2] == "101" || r[2] == "102") << "CT frame without a valid tte.ctid: " << r[2];
+                const long ctid = std::strtol(r[2].c_str(), nullptr, 0);   // tshark prints it in hex
+                EXPECT_TRUE(ctid == 100 || ctid == 101 || ctid == 102) << "CT frame without a valid tte.ctid: " << r[2];
                 EXPECT_EQ(r[3], "64");
             } else {
                 EXPECT_TRUE(r[2].empty());
                 EXPECT_EQ(r[3], "1518");
             }
         }
-        EXPECT_GT(critical, 50) << file;
+        EXPECT_EQ(critical, expected_critical) << file;
     }
     // Send to send: node1 sends VL 100 at 1000 us; switch1 receives its first bit 100 ns later
     // (20 m) and sends it on at 1024.96 us to node2 and node3 — 24.96 us after node1.

@@ -1,0 +1,1160 @@
+// Scenario loader: YAML -> typed `scenario`, reporting every problem (loader.h).
+//
+// The file is read section by section into the typed structs; each reader reports what is
+// wrong and carries on, so one run lists every problem. Checks that need several sections
+// (routes over links, the TT schedule over routes) run afterwards on what was read
+// successfully, so one bad key does not cause a cascade of follow-on errors.
+#include "cosim/scenario/loader.h"
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "cosim/scenario/tt_plan.h"
+#include "cosim/scenario/units.h"
+#include "cosim/scenario/yaml_reader.h"
+
+namespace tte::cosim {
+
+std::string diagnostic::to_string() const {
+    std::string out = file;
+    if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+    out += ": ";
+    // Problems of the document itself (syntax, a key that is not a name) have no key path.
+    out += (path.empty() ? std::string("<document>") : path) + ": ";
+    return out + message;
+}
+
+namespace {
+
+using detail::diagnostics;
+using detail::located;
+using detail::map_view;
+
+// Above this many TT transmissions per cluster cycle the overlap check would be too slow;
+// such a schedule is almost certainly a mistake (e.g. a 1 us period in a 100 s cycle).
+constexpr std::uint64_t max_tt_transmissions = 10'000'000;
+constexpr ps_t default_cluster_cycle = 10 * ps_per_ms;
+
+std::string line_of(const located& at) { return "line " + std::to_string(at.key_pos.line); }
+
+bool valid_device_name(const std::string& n) {
+    return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    });
+}
+
+std::uint64_t lcm_or_zero(std::uint64_t a, std::uint64_t b) {
+    const std::uint64_t g = std::gcd(a, b);
+    const std::uint64_t k = a / g;
+    if (b != 0 && k > static_cast<std::uint64_t>(std::numeric_limits<ps_t>::max()) / b) return 0;   // overflow
+    return k * b;
+}
+
+// What the loader remembers about a virtual link besides its typed config: where its keys
+// are, for messages from checks that run after the whole file is read.
+struct vl_source {
+    located self;
+    std::optional<located> period, route;
+    std::vector<located> to_items;                  // aligned with config.to
+    std::map<std::string, located> schedule_entry;  // device -> its schedule map
+    std::map<std::string, located> schedule_window, schedule_send;
+    // Every field, route and schedule entry valid: only such VLs go into the TT plan, so the
+    // schedule checks see sound input and add no follow-on errors.
+    bool complete = false;
+};
+
+struct link_source {
+    located self, ends;
+};
+
+class scenario_reader {
+  public:
+    scenario_reader(diagnostics& d, const std::string& file) : d_(d) { s_.file = file; }
+
+    void read(const YAML::Node& root);
+    scenario take() { return std::move(s_); }
+
+  private:
+    void read_network(const located& at);
+    void read_network_settings(const map_view& m);
+    void read_devices(const located& at);
+    void read_device(const located& at, std::size_t index);
+    void read_links(const located& at);
+    void read_link(const located& at);
+    void read_link_ends(const located& at, link_config& l);
+    void check_end_system_ports();
+    void read_virtual_links(const located& at);
+    void read_virtual_link(const located& at);
+    bool read_vl_id(const map_view& m, virtual_link_config& vl);
+    bool read_vl_endpoints(const map_view& m, virtual_link_config& vl, vl_source& src);
+    void read_tt_fields(const map_view& m, virtual_link_config& vl, vl_source& src, bool& ok);
+    void read_rc_fields(const map_view& m, virtual_link_config& vl, bool& ok);
+    void read_schedule(const located& at, virtual_link_config& vl, vl_source& src, bool& ok);
+    void read_best_effort(const located& at);
+    void read_be_flow(const located& at, const std::set<std::string>& explicit_names, std::set<std::string>& used);
+    std::optional<interval_spec> read_interval(const located& at);
+    void read_traces(const located& at);
+
+    // Cross-section checks.
+    bool derive_routes(virtual_link_config& vl, vl_source& src);
+    bool read_given_routes(virtual_link_config& vl, vl_source& src);
+    bool check_route(const located& at, const std::vector<std::pair<std::string, located>>& path,
+                     const virtual_link_config& vl, const std::set<std::string>& destinations);
+    bool check_route_tree(const std::vector<std::vector<std::pair<std::string, located>>>& paths);
+    bool check_schedule_devices(const virtual_link_config& vl, const vl_source& src);
+    void resolve_cycles();
+    void check_tt_schedule();
+    bool check_tt_hops(const tt_vl_plan& p, const virtual_link_config& vl, const vl_source& src);
+
+    // Helpers over what has been read.
+    const device_config* device(const std::string& name) const { return s_.find_device(name); }
+    bool is_end_system(const std::string& name) const {
+        const device_config* dv = device(name);
+        return dv && dv->kind == device_kind::end_system;
+    }
+    const link_config* link_between(const std::string& a, const std::string& b) const;
+    std::vector<std::string> neighbours(const std::string& name) const;
+    bool has_link(const std::string& name) const { return !neighbours(name).empty(); }
+    // Shortest path over links (BFS in file order); only switches forward.
+    std::optional<std::vector<std::string>> shortest_path(const std::string& from, const std::string& to) const;
+    bool known_device(const std::pair<std::string, located>& name, const std::string& role);
+
+    diagnostics& d_;
+    scenario s_;
+    std::optional<located> integration_cycle_, cluster_cycle_;   // where they are, if given
+    std::map<std::string, located> device_names_;      // name -> where it is defined
+    std::map<std::string, located> mac_at_;            // device name -> its `mac:` value, if given
+    std::map<std::uint16_t, std::size_t> ct_ids_;      // CT-ID -> virtual_links index
+    std::vector<link_source> link_sources_;            // aligned with s_.network.links
+    std::vector<vl_source> vl_sources_;                // aligned with s_.network.virtual_links
+};
+
+// ---------------------------------------------------------------- top level
+
+void scenario_reader::read(const YAML::Node& root) {
+    // The root's own position (after any leading comments); line 1 for an empty document.
+    const source_pos root_pos = detail::pos_of(root).line > 0 ? detail::pos_of(root) : source_pos{1, 1};
+    const located top{root, "", root_pos, root_pos};
+    if (root.IsNull() || !root.IsDefined()) {
+        d_.error(top, "the scenario is empty: expected a map with name, duration and network");
+        return;
+    }
+    const map_view m(d_, top, {"name", "duration", "seed", "network", "traces"}, "a map of scenario keys");
+    if (!m.valid()) return;
+    if (auto v = m.require("name"); v)
+        if (auto n = detail::read_name(d_, *v)) s_.name = *n;
+    if (auto v = m.require("duration"); v)
+        if (auto t = detail::read_positive_time(d_, *v)) s_.duration = *t;
+    if (auto v = m.get("seed"))
+        if (auto n = detail::read_integer(d_, *v, 0, std::numeric_limits<std::uint64_t>::max())) s_.seed = *n;
+    if (auto v = m.require("network")) read_network(*v);
+    if (auto v = m.get("traces")) read_traces(*v);
+}
+
+// ---------------------------------------------------------------- network
+
+void scenario_reader::read_network(const located& at) {
+    const map_view m(d_, at,
+                     {"rate", "ct_marker", "ct_mask", "integration_cycle", "cluster_cycle", "precision",
+                      "switch_latency", "policy", "timely_block_margin", "be_queue", "rc_queue", "devices", "links",
+                      "virtual_links", "best_effort"},
+                     "a map of network keys");
+    if (!m.valid()) return;
+    read_network_settings(m);
+    // Order matters: devices before links (ends), links before routes and BE flows.
+    if (auto v = m.require("devices")) read_devices(*v);
+    if (auto v = m.require("links")) read_links(*v);
+    check_end_system_ports();
+    if (auto v = m.get("virtual_links")) read_virtual_links(*v);
+    resolve_cycles();
+    check_tt_schedule();
+    if (auto v = m.get("best_effort")) read_best_effort(*v);
+}
+
+const std::vector<std::string> policy_names{"timely_block", "shuffling", "preemption"};
+
+void scenario_reader::read_network_settings(const map_view& m) {
+    network_config& n = s_.network;
+    if (auto v = m.get("rate"))
+        if (auto r = detail::read_rate(d_, *v)) n.rate_bps = *r;
+    if (auto v = m.get("ct_marker"))
+        if (auto x = detail::read_integer(d_, *v, 0, 0xffffffff)) n.ct.marker = static_cast<std::uint32_t>(*x);
+    if (auto v = m.get("ct_mask"))
+        if (auto x = detail::read_integer(d_, *v, 0, 0xffffffff)) n.ct.mask = static_cast<std::uint32_t>(*x);
+    if ((integration_cycle_ = m.get("integration_cycle")))
+        if (auto t = detail::read_positive_time(d_, *integration_cycle_)) n.integration_cycle = *t;
+    if ((cluster_cycle_ = m.get("cluster_cycle")))
+        if (auto t = detail::read_positive_time(d_, *cluster_cycle_)) n.cluster_cycle = *t;
+    if (auto v = m.get("precision"))
+        if (auto t = detail::read_time(d_, *v)) n.precision = *t;
+    if (auto v = m.get("switch_latency"))
+        if (auto t = detail::read_time(d_, *v)) n.switch_latency = *t;
+    if (auto v = m.get("policy"))
+        if (auto p = detail::read_choice(d_, *v, policy_names)) n.policy = static_cast<egress_policy>(*p);
+    if (auto v = m.get("timely_block_margin"))
+        if (auto t = detail::read_time(d_, *v)) n.timely_block_margin = *t;
+    if (auto v = m.get("be_queue"))
+        if (auto x = detail::read_integer(d_, *v, 1, 0xffffffff)) n.be_queue_frames = static_cast<std::uint32_t>(*x);
+    if (auto v = m.get("rc_queue"))
+        if (auto x = detail::read_integer(d_, *v, 1, 0xffffffff)) n.rc_queue_frames = static_cast<std::uint32_t>(*x);
+}
+
+// ---------------------------------------------------------------- devices
+
+void scenario_reader::read_devices(const located& at) {
+    const auto items = detail::read_list(d_, at, "a list of devices");
+    if (!items) return;
+    if (items->empty()) d_.error(at, "a network needs at least one device");
+    for (std::size_t i = 0; i < items->size(); ++i) read_device((*items)[i], i);
+
+    // MACs must be unique: frames are addressed (and BE switches learn) by MAC.
+    std::map<mac_address, const device_config*> macs;
+    for (const device_config& dv : s_.network.devices) {
+        auto [it, fresh] = macs.emplace(dv.mac, &dv);
+        if (fresh) continue;
+        const auto mac = mac_at_.find(dv.name);
+        d_.error(mac != mac_at_.end() ? mac->second : device_names_.at(dv.name),
+                 "device '" + dv.name + "' has the same MAC " + dv.mac.to_string() + " as '" + it->second->name + "'");
+    }
+}
+
+const std::vector<std::string> kind_names{"end_system", "switch"};
+const std::vector<std::string> forwarding_names{"learning", "static"};
+
+void scenario_reader::read_device(const located& at, std::size_t index) {
+    const map_view m(d_, at, {"name", "kind", "mac", "latency", "policy", "margin", "forwarding", "be_queue", "rc_queue"},
+                     "a device map, e.g. { name: node1, kind: end_system }");
+    if (!m.valid()) return;
+    const network_config& n = s_.network;
+    device_config dv;
+    dv.pos = at.pos;
+    dv.mac = mac_address::from_u64(0x0A0000000000ULL + index + 1);
+    dv.technology_latency = n.switch_latency;
+    dv.policy = n.policy;
+    dv.timely_block_margin = n.timely_block_margin;
+    dv.be_queue_frames = n.be_queue_frames;
+    dv.rc_queue_frames = n.rc_queue_frames;
+
+    bool name_ok = false, kind_ok = false;
+    const std::optional<located> name_at = m.require("name");
+    if (name_at)
+        if (auto name = detail::read_name(d_, *name_at)) {
+            dv.name = *name;
+            if (!valid_device_name(dv.name))
+                d_.error(*name_at, "device name '" + dv.name + "' may only contain letters, digits, '_' and '-'");
+            else if (auto first = device_names_.find(dv.name); first != device_names_.end())
+                d_.error(*name_at, "duplicate device name '" + dv.name + "' (first at " + line_of(first->second) + ")");
+            else name_ok = true;
+        }
+    if (auto kind_at = m.require("kind"))
+        if (auto k = detail::read_choice(d_, *kind_at, kind_names)) {
+            dv.kind = *k == 0 ? device_kind::end_system : device_kind::switch_device;
+            kind_ok = true;
+        }
+    const bool is_switch = kind_ok && dv.kind == device_kind::switch_device;
+    const bool is_es = kind_ok && dv.kind == device_kind::end_system;
+
+    if (auto v = m.get("mac")) {
+        mac_at_.emplace(dv.name, *v);
+        if (auto text = detail::read_scalar(d_, *v, "a MAC address, e.g. 0A-00-00-00-00-01")) {
+            if (auto mac = mac_address::parse(*text); !mac)
+                d_.error(*v, "'" + *text + "' is not a MAC address (expected six hex bytes, e.g. 0A-00-00-00-00-01)");
+            else if (mac->is_multicast())
+                d_.error(*v, "a device MAC must be unicast (bit 0 of the first byte clear), got " + *text);
+            else dv.mac = *mac;
+        }
+    }
+    // Switch-only settings on an end system are almost certainly a mix-up.
+    for (const char* key : {"latency", "forwarding"})
+        if (auto v = m.get(key); v && is_es)
+            d_.error(v->key_pos, v->path, std::string("'") + key + "' applies to switches only");
+    if (auto v = m.get("latency"); v && is_switch)
+        if (auto t = detail::read_time(d_, *v)) dv.technology_latency = *t;
+    if (auto v = m.get("forwarding"); v && is_switch)
+        if (auto f = detail::read_choice(d_, *v, forwarding_names))
+            dv.forwarding = *f == 0 ? be_forwarding::learning : be_forwarding::static_tables;
+    if (auto v = m.get("policy"))
+        if (auto p = detail::read_choice(d_, *v, policy_names)) dv.policy = static_cast<egress_policy>(*p);
+    if (auto v = m.get("margin"))
+        if (auto t = detail::read_time(d_, *v)) dv.timely_block_margin = *t;
+    if (auto v = m.get("be_queue"))
+        if (auto x = detail::read_integer(d_, *v, 1, 0xffffffff)) dv.be_queue_frames = static_cast<std::uint32_t>(*x);
+    if (auto v = m.get("rc_queue"))
+        if (auto x = detail::read_integer(d_, *v, 1, 0xffffffff)) dv.rc_queue_frames = static_cast<std::uint32_t>(*x);
+    // A device with a bad name or kind is left out (references to it then read "unknown
+    // device"); one with other bad fields stays, so that its links and VLs are still checked.
+    if (name_ok && kind_ok) {
+        device_names_.emplace(dv.name, *name_at);
+        s_.network.devices.push_back(std::move(dv));
+    }
+}
+
+// ---------------------------------------------------------------- links
+
+const link_config* scenario_reader::link_between(const std::string& a, const std::string& b) const {
+    for (const link_config& l : s_.network.links)
+        if ((l.a == a && l.b == b) || (l.a == b && l.b == a)) return &l;
+    return nullptr;
+}
+
+std::vector<std::string> scenario_reader::neighbours(const std::string& name) const {
+    std::vector<std::string> out;
+    for (const link_config& l : s_.network.links) {
+        if (l.a == name) out.push_back(l.b);
+        else if (l.b == name) out.push_back(l.a);
+    }
+    return out;
+}
+
+bool scenario_reader::known_device(const std::pair<std::string, located>& name, const std::string& role) {
+    if (device(name.first)) return true;
+    d_.error(name.second, std::string("unknown device '") + name.first + "'" + role);
+    return false;
+}
+
+void scenario_reader::read_links(const located& at) {
+    const auto items = detail::read_list(d_, at, "a list of links");
+    if (!items) return;
+    for (const located& item : *items) read_link(item);
+}
+
+void scenario_reader::read_link(const located& at) {
+    const map_view m(d_, at, {"ends", "length", "delay", "rate"}, "a link map, e.g. { ends: [node1, switch1], length: 20 m }");
+    if (!m.valid()) return;
+    link_config l;
+    l.pos = at.pos;
+    l.rate_bps = s_.network.rate_bps;
+
+    const auto ends_at = m.require("ends");
+    if (ends_at) read_link_ends(*ends_at, l);
+
+    const auto length = m.get("length");
+    const auto delay = m.get("delay");
+    if (length && delay)
+        d_.error(delay->key_pos, delay->path, "give either 'length' or 'delay', not both");
+    else if (!length && !delay)
+        d_.error(at, "missing 'length' (e.g. 20 m) or 'delay' (e.g. 100 ns)");
+    else if (length) {
+        if (auto p = detail::read_length(d_, *length)) l.propagation = *p;
+    } else if (auto p = detail::read_time(d_, *delay)) l.propagation = *p;
+
+    if (auto v = m.get("rate"))
+        if (auto r = detail::read_rate(d_, *v)) l.rate_bps = *r;
+    // A link with bad ends is left out, so that it creates no follow-on errors; one with only
+    // a bad length keeps its topology role (its timing is never used: the file has errors).
+    if (!l.a.empty()) {
+        s_.network.links.push_back(l);
+        link_sources_.push_back({at, *ends_at});
+    }
+}
+
+// Fills l.a and l.b if `ends` names two distinct known devices not linked yet.
+void scenario_reader::read_link_ends(const located& at, link_config& l) {
+    const auto ends = detail::read_list(d_, at, "a list of the two device names [a, b]");
+    if (!ends) return;
+    if (ends->size() != 2) {
+        d_.error(at, "a link has exactly two ends, got " + std::to_string(ends->size()));
+        return;
+    }
+    std::vector<std::string> names;
+    for (const located& e : *ends)
+        if (auto n = detail::read_name(d_, e); n && known_device({*n, e}, "")) names.push_back(*n);
+    if (names.size() != 2) return;
+    if (names[0] == names[1]) {
+        d_.error(at, "a link between '" + names[0] + "' and itself");
+    } else if (const link_config* first = link_between(names[0], names[1])) {
+        const auto i = static_cast<std::size_t>(first - s_.network.links.data());
+        d_.error(at, "duplicate link between '" + names[0] + "' and '" + names[1] + "' (first at " +
+                         line_of(link_sources_[i].self) + ")");
+    } else {
+        l.a = names[0];
+        l.b = names[1];
+    }
+}
+
+// One port per end system for now: exactly one link each.
+void scenario_reader::check_end_system_ports() {
+    for (const device_config& dv : s_.network.devices) {
+        if (dv.kind != device_kind::end_system) continue;
+        std::optional<std::size_t> first;
+        for (std::size_t i = 0; i < s_.network.links.size(); ++i) {
+            const link_config& l = s_.network.links[i];
+            if (l.a != dv.name && l.b != dv.name) continue;
+            if (!first) {
+                first = i;
+                continue;
+            }
+            const std::string other = l.a == dv.name ? l.b : l.a;
+            d_.error(link_sources_[i].ends, "end system '" + dv.name + "' has more than one link (this one to '" + other +
+                                                "'; the first at " + line_of(link_sources_[*first].self) +
+                                                "): an end system has one port");
+        }
+        if (!first) d_.error(device_names_.at(dv.name), "end system '" + dv.name + "' has no link");
+    }
+}
+
+std::optional<std::vector<std::string>> scenario_reader::shortest_path(const std::string& from,
+                                                                      const std::string& to) const {
+    std::map<std::string, std::string> parent{{from, ""}};
+    std::vector<std::string> queue{from};
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+        const std::string u = queue[i];
+        if (u == to) break;
+        if (u != from && !(device(u) && device(u)->kind == device_kind::switch_device)) continue;
+        for (const std::string& v : neighbours(u))
+            if (parent.emplace(v, u).second) queue.push_back(v);
+    }
+    if (!parent.count(to)) return std::nullopt;
+    std::vector<std::string> path;
+    for (std::string v = to; !v.empty(); v = parent[v]) path.push_back(v);
+    std::reverse(path.begin(), path.end());
+    return path;
+}
+
+// ---------------------------------------------------------------- virtual links
+
+void scenario_reader::read_virtual_links(const located& at) {
+    const auto items = detail::read_list(d_, at, "a list of virtual links");
+    if (!items) return;
+    for (const located& item : *items) read_virtual_link(item);
+}
+
+const std::vector<std::string> tt_only_keys{"period", "offset", "schedule"};
+const std::vector<std::string> rc_only_keys{"bag", "jitter", "interval", "start", "priority"};
+
+void scenario_reader::read_virtual_link(const located& at) {
+    const map_view m(d_, at,
+                     {"id", "class", "from", "to", "route", "size", "period", "offset", "schedule", "bag", "jitter",
+                      "interval", "start", "priority"},
+                     "a virtual link map, e.g. { id: 100, class: TT, from: node1, to: [node2], ... }");
+    if (!m.valid()) return;
+    virtual_link_config vl;
+    vl_source src;
+    vl.pos = at.pos;
+    src.self = at;
+
+    bool ok = read_vl_id(m, vl);
+    std::optional<std::size_t> cls;
+    if (auto v = m.require("class")) {
+        cls = detail::read_choice(d_, *v, {"TT", "RC"});
+        if (cls) vl.cls = *cls == 0 ? traffic_class::tt : traffic_class::rc;
+    }
+    const bool endpoints = read_vl_endpoints(m, vl, src);
+    ok = ok && cls && endpoints;
+    if (auto v = m.require("size")) {
+        if (auto sz = detail::read_frame_size(d_, *v)) vl.size = *sz;
+        else ok = false;
+    } else ok = false;
+
+    if (cls) {
+        // Keys of the other class are a mistake, not something to ignore.
+        const auto& foreign = *cls == 0 ? rc_only_keys : tt_only_keys;
+        for (const std::string& key : foreign)
+            if (auto v = m.get(key)) {
+                d_.error(v->key_pos, v->path,
+                         "'" + key + "' applies to " + (*cls == 0 ? "RC" : "TT") + " virtual links only, this one is " +
+                             (*cls == 0 ? "TT" : "RC"));
+                ok = false;
+            }
+        if (*cls == 0) read_tt_fields(m, vl, src, ok);
+        else read_rc_fields(m, vl, ok);
+    }
+    // Routes need only a valid source and destinations: check them even when other fields
+    // are bad, now that the links are known.
+    src.route = m.get("route");
+    const bool routes = endpoints && derive_routes(vl, src);
+    const bool schedule = routes && check_schedule_devices(vl, src);
+    src.complete = ok && routes && schedule;
+    s_.network.virtual_links.push_back(std::move(vl));
+    vl_sources_.push_back(std::move(src));
+}
+
+bool scenario_reader::read_vl_id(const map_view& m, virtual_link_config& vl) {
+    const auto v = m.require("id");
+    if (!v) return false;
+    const auto id = detail::read_integer(d_, *v, 0, 0xffff);
+    if (!id) return false;
+    vl.id = static_cast<std::uint16_t>(*id);
+    if (auto first = ct_ids_.find(vl.id); first != ct_ids_.end()) {
+        d_.error(*v, "duplicate CT-ID " + std::to_string(vl.id) + " (first at " +
+                         line_of(vl_sources_[first->second].self) + ")");
+        return false;
+    }
+    ct_ids_.emplace(vl.id, s_.network.virtual_links.size());
+    return true;
+}
+
+// `from`: one end system; `to`: one or more other end systems, each once.
+bool scenario_reader::read_vl_endpoints(const map_view& m, virtual_link_config& vl, vl_source& src) {
+    bool ok = false;
+    if (auto v = m.require("from"))
+        if (auto n = detail::read_name(d_, *v); n && known_device({*n, *v}, " in 'from'")) {
+            vl.from = *n;
+            ok = is_end_system(*n);
+            if (!ok) d_.error(*v, "the source of a virtual link must be an end system, '" + *n + "' is a switch");
+        }
+    const auto v = m.require("to");
+    if (!v) return false;
+    bool all_good = true;
+    const auto names = detail::read_names(d_, *v, &all_good);
+    if (!names) return false;
+    ok = ok && all_good;
+    for (const auto& name : *names) {
+        if (!known_device(name, " in 'to'")) {
+            ok = false;
+        } else if (!is_end_system(name.first)) {
+            d_.error(name.second, "a destination must be an end system, '" + name.first + "' is a switch");
+            ok = false;
+        } else if (name.first == vl.from) {
+            d_.error(name.second, "'" + name.first + "' is the source of this virtual link");
+            ok = false;
+        } else if (std::find(vl.to.begin(), vl.to.end(), name.first) != vl.to.end()) {
+            d_.error(name.second, "destination '" + name.first + "' is listed twice");
+            ok = false;
+        } else {
+            vl.to.push_back(name.first);
+            src.to_items.push_back(name.second);
+        }
+    }
+    return ok;
+}
+
+void scenario_reader::read_tt_fields(const map_view& m, virtual_link_config& vl, vl_source& src, bool& ok) {
+    if ((src.period = m.require("period"))) {
+        if (auto t = detail::read_positive_time(d_, *src.period)) vl.period = *t;
+        else ok = false;
+    } else ok = false;
+    if (auto v = m.get("offset")) {
+        if (auto t = detail::read_time(d_, *v)) {
+            vl.offset = *t;
+            if (vl.period > 0 && vl.offset >= vl.period) {
+                d_.error(*v, "offset " + format_time(vl.offset) + " must be less than the period " + format_time(vl.period));
+                ok = false;
+            }
+        } else ok = false;
+    }
+    if (auto v = m.get("schedule")) read_schedule(*v, vl, src, ok);
+}
+
+void scenario_reader::read_rc_fields(const map_view& m, virtual_link_config& vl, bool& ok) {
+    if (auto v = m.require("bag")) {
+        if (auto t = detail::read_positive_time(d_, *v)) vl.bag = *t;
+        else ok = false;
+    } else ok = false;
+    if (const auto jitter_at = m.get("jitter")) {
+        if (auto t = detail::read_time(d_, *jitter_at)) {
+            vl.jitter = *t;
+            if (vl.bag > 0 && vl.jitter >= vl.bag) {
+                d_.error(*jitter_at, "jitter " + format_time(vl.jitter) + " must be less than the BAG " + format_time(vl.bag));
+                ok = false;
+            }
+        } else ok = false;
+    }
+    vl.interval = vl.bag;
+    if (auto v = m.get("interval")) {
+        if (auto t = detail::read_positive_time(d_, *v)) vl.interval = *t;
+        else ok = false;
+    }
+    if (auto v = m.get("start")) {
+        if (auto t = detail::read_time(d_, *v)) vl.start = *t;
+        else ok = false;
+    }
+    if (auto v = m.get("priority")) {
+        if (auto p = detail::read_integer(d_, *v, 0, 7)) vl.priority = static_cast<std::uint8_t>(*p);
+        else ok = false;
+    }
+}
+
+// schedule: { device: { window: [start, end], send: t }, ... }. Device names are keys here,
+// so the map is walked directly rather than through a map_view of fixed keys.
+void scenario_reader::read_schedule(const located& at, virtual_link_config& vl, vl_source& src, bool& ok) {
+    if (!at.node.IsMap()) {
+        d_.error(at, "expected a map from device name to { window: [start, end], send: time }, got " +
+                         detail::node_kind(at.node));
+        ok = false;
+        return;
+    }
+    for (const auto& kv : at.node) {
+        const source_pos key_pos = detail::pos_of(kv.first);
+        if (!kv.first.IsScalar()) {
+            d_.error(key_pos, at.path, "expected a device name as key, got " + detail::node_kind(kv.first));
+            ok = false;
+            continue;
+        }
+        const std::string name = kv.first.Scalar();
+        const std::string path = detail::child_path(at.path, name);
+        const source_pos value_pos = detail::pos_of(kv.second);
+        const located entry{kv.second, path, kv.second.IsNull() || value_pos.line == 0 ? key_pos : value_pos, key_pos};
+        if (src.schedule_entry.count(name)) {
+            d_.error(key_pos, path, "duplicate key '" + name + "' (first at " + line_of(src.schedule_entry.at(name)) + ")");
+            ok = false;
+            continue;
+        }
+        src.schedule_entry.emplace(name, entry);
+        if (!device(name)) {
+            d_.error(key_pos, path, "unknown device '" + name + "' in the schedule");
+            ok = false;
+        }
+        const map_view m(d_, entry, {"window", "send"}, "a map { window: [start, end], send: time }");
+        if (!m.valid()) {
+            ok = false;
+            continue;
+        }
+        tt_hop_override o;
+        o.pos = entry.pos;
+        if (auto w = m.get("window")) {
+            src.schedule_window.emplace(name, *w);
+            const auto bounds = detail::read_list(d_, *w, "a window [start, end]");
+            if (bounds && bounds->size() != 2) {
+                d_.error(*w, "a window is [start, end], got " + std::to_string(bounds->size()) + " values");
+                ok = false;
+            } else if (bounds) {
+                const auto start = detail::read_time(d_, (*bounds)[0]);
+                const auto end = detail::read_time(d_, (*bounds)[1]);
+                if (start && end && *start > *end) {
+                    d_.error(*w, "the window starts (" + format_time_us(*start) + ") after it ends (" + format_time_us(*end) + ")");
+                    ok = false;
+                } else if (start && end) {
+                    o.window_start = *start;
+                    o.window_end = *end;
+                } else ok = false;
+            } else ok = false;
+        }
+        if (auto t = m.get("send")) {
+            src.schedule_send.emplace(name, *t);
+            if (is_end_system(name)) {
+                d_.error(t->key_pos, t->path,
+                         "'send' applies to switches only ('" + name + "' is an end system, it only receives)");
+                ok = false;
+            } else if (auto v = detail::read_time(d_, *t)) o.send = *v;
+            else ok = false;
+        }
+        if (!m.get("window") && !m.get("send")) {
+            d_.error(entry, "expected 'window' and/or 'send'");
+            ok = false;
+        }
+        vl.schedule[name] = o;
+    }
+}
+
+// ---------------------------------------------------------------- routes
+
+// The given routes, checked, or the shortest path to each destination.
+bool scenario_reader::derive_routes(virtual_link_config& vl, vl_source& src) {
+    if (src.route) return read_given_routes(vl, src);
+    bool ok = true;
+    for (std::size_t i = 0; i < vl.to.size(); ++i) {
+        auto path = shortest_path(vl.from, vl.to[i]);
+        if (!path) {
+            // An end system without a link has been reported as such; do not say it again.
+            if (has_link(vl.from) && has_link(vl.to[i]))
+                d_.error(src.to_items[i], "destination '" + vl.to[i] + "' is unreachable from '" + vl.from + "'");
+            ok = false;
+            continue;
+        }
+        vl.routes.push_back(std::move(*path));
+    }
+    return ok;
+}
+
+bool scenario_reader::read_given_routes(virtual_link_config& vl, vl_source& src) {
+    const located& at = *src.route;
+    if (!at.node.IsSequence() || at.node.size() == 0) {
+        d_.error(at, "expected a route: a list of device names, or a list of such lists (one per destination), got " +
+                         (at.node.IsSequence() ? std::string("an empty list") : detail::node_kind(at.node)));
+        return false;
+    }
+    // One path [a, b, c], or a list of paths [[a, b, c], [a, b, d]].
+    std::vector<located> path_nodes;
+    if ((*at.node.begin()).IsSequence()) path_nodes = *detail::read_list(d_, at);
+    else path_nodes.push_back(at);
+
+    const std::set<std::string> destinations(vl.to.begin(), vl.to.end());
+    std::vector<std::vector<std::pair<std::string, located>>> paths;
+    bool ok = true;
+    for (const located& p : path_nodes) {
+        const auto items = detail::read_list(d_, p, "a route: a list of device names");
+        if (!items) {
+            ok = false;
+            continue;
+        }
+        std::vector<std::pair<std::string, located>> path;
+        bool names_ok = true;
+        for (const located& item : *items) {
+            auto n = detail::read_name(d_, item);
+            if (n && known_device({*n, item}, " in the route")) path.emplace_back(*n, item);
+            else names_ok = false;
+        }
+        if (!names_ok || !check_route(p, path, vl, destinations)) {
+            ok = false;
+            continue;
+        }
+        paths.push_back(std::move(path));
+    }
+    if (!ok) return false;
+
+    // Exactly one path per destination, stored in `to` order.
+    std::map<std::string, std::size_t> by_destination;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        const auto& last = paths[i].back();
+        if (!by_destination.emplace(last.first, i).second) {
+            d_.error(last.second, "a second route to '" + last.first + "'");
+            ok = false;
+        }
+    }
+    for (const std::string& dest : vl.to)
+        if (!by_destination.count(dest)) {
+            d_.error(at, "destination '" + dest + "' has no route");
+            ok = false;
+        }
+    if (!ok || !check_route_tree(paths)) return false;
+    for (const std::string& dest : vl.to) {
+        std::vector<std::string> names;
+        for (const auto& step : paths[by_destination[dest]]) names.push_back(step.first);
+        vl.routes.push_back(std::move(names));
+    }
+    return true;
+}
+
+// A route is a path of links from the source to one destination through switches only.
+bool scenario_reader::check_route(const located& at, const std::vector<std::pair<std::string, located>>& path,
+                                  const virtual_link_config& vl, const std::set<std::string>& destinations) {
+    if (path.size() < 2) {
+        d_.error(at, "a route needs at least the source and a destination");
+        return false;
+    }
+    bool ok = true;
+    if (path.front().first != vl.from) {
+        d_.error(path.front().second,
+                 "the route starts at '" + path.front().first + "', not at the source '" + vl.from + "'");
+        ok = false;
+    }
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        const auto& [name, where] = path[i];
+        if (!seen.insert(name).second) {
+            d_.error(where, "device '" + name + "' appears twice in the route");
+            ok = false;
+        }
+        if (i > 0 && !link_between(path[i - 1].first, name)) {
+            d_.error(where, "no link between '" + path[i - 1].first + "' and '" + name + "'");
+            ok = false;
+        }
+        if (i > 0 && i + 1 < path.size() && is_end_system(name)) {
+            d_.error(where, "end system '" + name + "' cannot forward: only switches can be inside a route");
+            ok = false;
+        }
+    }
+    if (!destinations.count(path.back().first)) {
+        d_.error(path.back().second,
+                 "the route ends at '" + path.back().first + "', which is not a destination of this virtual link");
+        ok = false;
+    }
+    return ok;
+}
+
+// A multicast VL's routes must form a tree: a device that received the frame from two
+// neighbours would forward it twice.
+bool scenario_reader::check_route_tree(const std::vector<std::vector<std::pair<std::string, located>>>& paths) {
+    std::map<std::string, std::string> predecessor;
+    bool ok = true;
+    for (const auto& path : paths)
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            auto [it, fresh] = predecessor.emplace(path[i].first, path[i - 1].first);
+            if (!fresh && it->second != path[i - 1].first) {
+                d_.error(path[i].second, "'" + path[i].first + "' is reached from both '" + it->second + "' and '" +
+                                             path[i - 1].first + "': the routes of a virtual link must form a tree");
+                ok = false;
+            }
+        }
+    return ok;
+}
+
+// Schedule entries name receiving devices of this VL: on its routes, not the source
+// (whose send time is `offset`), and only switches forward (`send`).
+bool scenario_reader::check_schedule_devices(const virtual_link_config& vl, const vl_source& src) {
+    bool ok = true;
+    std::set<std::string> on_route;
+    for (const auto& r : vl.routes) on_route.insert(r.begin() + 1, r.end());
+    for (const auto& [name, entry] : src.schedule_entry) {
+        const device_config* dv = device(name);
+        if (!dv) continue;   // reported while reading
+        if (name == vl.from) {
+            d_.error(entry.key_pos, entry.path,
+                     "'" + name + "' is the source: its send time is the VL's 'offset', it has no schedule entry");
+            ok = false;
+        } else if (!on_route.count(name)) {
+            d_.error(entry.key_pos, entry.path, "'" + name + "' is not on the route of this virtual link");
+            ok = false;
+        }
+    }
+    return ok;
+}
+
+// ---------------------------------------------------------------- cycles and TT schedule
+
+// cluster_cycle: given, or the lcm of the TT periods; every period must divide it.
+// integration_cycle: given, or the cluster cycle; it must divide the cluster cycle.
+void scenario_reader::resolve_cycles() {
+    network_config& n = s_.network;
+    if (cluster_cycle_ && n.cluster_cycle == 0) return;   // given but invalid: reported already
+    const bool derive = n.cluster_cycle == 0;
+    std::uint64_t lcm = 1;
+    bool any_period = false;
+    for (std::size_t i = 0; i < n.virtual_links.size(); ++i) {
+        virtual_link_config& vl = n.virtual_links[i];
+        vl_source& src = vl_sources_[i];
+        if (vl.cls != traffic_class::tt || vl.period <= 0) continue;
+        any_period = true;
+        if (derive) {
+            if (lcm != 0) {
+                lcm = lcm_or_zero(lcm, static_cast<std::uint64_t>(vl.period));
+                if (lcm == 0)
+                    d_.error(*src.period, "the least common multiple of the TT periods is too large; set "
+                                          "network.cluster_cycle");
+            }
+        } else if (n.cluster_cycle % vl.period != 0) {
+            d_.error(*src.period, "period " + format_time(vl.period) + " does not divide the cluster cycle " +
+                                      format_time(n.cluster_cycle));
+            src.complete = false;
+        }
+    }
+    if (derive) {
+        if (any_period) n.cluster_cycle = static_cast<ps_t>(lcm);
+        else n.cluster_cycle = n.integration_cycle > 0 ? n.integration_cycle : default_cluster_cycle;
+    }
+    if (n.cluster_cycle == 0) return;
+    if (n.integration_cycle == 0 && !integration_cycle_) n.integration_cycle = n.cluster_cycle;
+    else if (n.integration_cycle > 0 && n.cluster_cycle % n.integration_cycle != 0)
+        d_.error(*integration_cycle_, "the integration cycle " + format_time(n.integration_cycle) +
+                                          " does not divide the cluster cycle " + format_time(n.cluster_cycle));
+}
+
+void scenario_reader::check_tt_schedule() {
+    if (s_.network.cluster_cycle <= 0) return;
+    // Plan only the TT VLs that are fully valid, so that the checks see sound input.
+    scenario planned = s_;
+    planned.network.virtual_links.clear();
+    std::vector<std::size_t> index_of;   // planned VL -> s_ VL index
+    for (std::size_t i = 0; i < s_.network.virtual_links.size(); ++i)
+        if (s_.network.virtual_links[i].cls == traffic_class::tt && vl_sources_[i].complete) {
+            planned.network.virtual_links.push_back(s_.network.virtual_links[i]);
+            index_of.push_back(i);
+        }
+    std::vector<tt_vl_plan> plan;
+    {
+        std::vector<tt_vl_plan> all = plan_tt(planned);
+        std::vector<std::size_t> kept;
+        for (std::size_t p = 0; p < all.size(); ++p)
+            if (check_tt_hops(all[p], s_.network.virtual_links[index_of[p]], vl_sources_[index_of[p]])) {
+                plan.push_back(std::move(all[p]));
+                kept.push_back(index_of[p]);
+            }
+        index_of = std::move(kept);
+    }
+
+    const std::uint64_t transmissions = tt_transmissions_per_cluster(planned, plan);
+    if (transmissions > max_tt_transmissions) {
+        const located& at = cluster_cycle_ ? *cluster_cycle_ : vl_sources_[index_of.front()].self;
+        d_.error(at, "the TT schedule has " + std::to_string(transmissions) + " transmissions per cluster cycle of " +
+                         format_time(s_.network.cluster_cycle) + " (limit " + std::to_string(max_tt_transmissions) +
+                         "): shorten the cluster cycle or lengthen the periods");
+        return;
+    }
+    for (const tt_conflict& c : find_tt_conflicts(planned, plan)) {
+        const std::size_t b = index_of[static_cast<std::size_t>(
+            std::find_if(plan.begin(), plan.end(), [&](const tt_vl_plan& x) { return x.id == c.vl_b; }) - plan.begin())];
+        d_.error(vl_sources_[b].self, "TT VL " + std::to_string(c.vl_a) + " and VL " + std::to_string(c.vl_b) +
+                                          " overlap on the egress port of '" + c.device + "' towards '" + c.next +
+                                          "' at " + format_time_us(c.at) + " in the cluster cycle of " +
+                                          format_time(s_.network.cluster_cycle));
+    }
+}
+
+// Per-hop sanity of one TT VL's plan. False if the VL collides with itself (it would then
+// overlap with everything on its ports, which says nothing more).
+bool scenario_reader::check_tt_hops(const tt_vl_plan& p, const virtual_link_config& vl, const vl_source& src) {
+    bool slot_reported = false;
+    for (const tt_hop_plan& h : p.hops) {
+        // The frame must fit in its period on every link, else it collides with itself.
+        const ps_t slot = frame_slot_time(p.size, h.rate_bps);
+        if (slot > p.period && !slot_reported) {
+            d_.error(*src.period, "period " + format_time(p.period) + " is shorter than one " + std::to_string(p.size) +
+                                      " B frame slot on the link " + h.device + "-" + h.next + " (" +
+                                      format_time(slot) + ")");
+            slot_reported = true;
+        }
+        // Windows of consecutive periods must not overlap, else a frame's period is ambiguous.
+        const auto window = src.schedule_window.find(h.next);
+        if (h.window_end - h.window_start >= p.period)
+            d_.error(window != src.schedule_window.end() ? window->second : *src.period,
+                     "the receive window at '" + h.next + "' (" + format_time_us(h.window_start) + " to " +
+                         format_time_us(h.window_end) + ") is not shorter than the period " + format_time_us(p.period));
+        // A switch cannot send before it has accepted the frame and passed it through.
+        const device_config* dv = device(h.next);
+        const auto o = vl.schedule.find(h.next);
+        if (!dv || dv->kind != device_kind::switch_device || o == vl.schedule.end() || !o->second.send) continue;
+        const ps_t earliest = h.window_end + dv->technology_latency;
+        if (*o->second.send < earliest)
+            d_.error(src.schedule_send.at(h.next),
+                     "send " + format_time_us(*o->second.send) + " is earlier than the end of the receive window " +
+                         (window != src.schedule_window.end() ? "" : "(derived) ") + format_time_us(h.window_end) +
+                         " + the technology latency " + format_time_us(dv->technology_latency) + " = " +
+                         format_time_us(earliest));
+    }
+    return !slot_reported;
+}
+
+// ---------------------------------------------------------------- best effort
+
+// The scalar value of `key` in a map node, without any diagnostics.
+std::optional<std::string> peek_scalar(const YAML::Node& map, const char* key) {
+    if (!map.IsMap()) return std::nullopt;
+    for (const auto& kv : map)
+        if (kv.first.IsScalar() && kv.first.Scalar() == key && kv.second.IsScalar()) return kv.second.Scalar();
+    return std::nullopt;
+}
+
+void scenario_reader::read_best_effort(const located& at) {
+    const auto items = detail::read_list(d_, at, "a list of best-effort flows");
+    if (!items) return;
+    // Explicit names are reserved first, so that a default name steps aside for them.
+    std::set<std::string> explicit_names;
+    for (const located& item : *items)
+        if (auto n = peek_scalar(item.node, "name")) explicit_names.insert(*n);
+    std::set<std::string> used;
+    for (const located& item : *items) read_be_flow(item, explicit_names, used);
+}
+
+void scenario_reader::read_be_flow(const located& at, const std::set<std::string>& explicit_names,
+                                   std::set<std::string>& used) {
+    const map_view m(d_, at, {"name", "from", "to", "size", "interval", "load", "start"},
+                     "a best-effort flow map, e.g. { from: node1, to: node2, size: 1518 B, load: 35 % }");
+    if (!m.valid()) return;
+    be_flow_config f;
+    f.pos = at.pos;
+    bool ok = true;
+
+    const auto end_system = [&](const char* key, std::string& out) {
+        const auto v = m.require(key);
+        if (!v) return false;
+        const auto n = detail::read_name(d_, *v);
+        if (!n || !known_device({*n, *v}, "")) return false;
+        if (!is_end_system(*n)) {
+            d_.error(*v, "best-effort flows run between end systems, '" + *n + "' is a switch");
+            return false;
+        }
+        out = *n;
+        return true;
+    };
+    const bool from_ok = end_system("from", f.from);
+    const bool to_ok = end_system("to", f.to);
+    ok = from_ok && to_ok;
+    if (ok && f.from == f.to) {
+        d_.error(*m.get("to"), "a flow from '" + f.from + "' to itself");
+        ok = false;
+    } else if (ok && !shortest_path(f.from, f.to)) {
+        if (has_link(f.from) && has_link(f.to))
+            d_.error(*m.get("to"), "destination '" + f.to + "' is unreachable from '" + f.from + "'");
+        ok = false;
+    }
+
+    if (auto v = m.get("name")) {
+        if (auto n = detail::read_name(d_, *v)) {
+            if (!used.insert(*n).second) {
+                d_.error(*v, "duplicate best-effort flow name '" + *n + "'");
+                ok = false;
+            }
+            f.name = *n;
+        } else ok = false;
+    } else if (ok) {
+        // Default "<from>-><to>", numbered when several flows share the endpoints.
+        const std::string base = f.from + "->" + f.to;
+        f.name = base;
+        for (int k = 2; explicit_names.count(f.name) || used.count(f.name); ++k) f.name = base + "#" + std::to_string(k);
+        used.insert(f.name);
+    }
+
+    if (auto v = m.require("size")) {
+        if (auto sz = detail::read_frame_size(d_, *v)) f.size = *sz;
+        else ok = false;
+    } else ok = false;
+
+    const auto interval = m.get("interval");
+    const auto load = m.get("load");
+    if (interval && load) {
+        d_.error(load->key_pos, load->path, "give either 'interval' or 'load', not both");
+        ok = false;
+    } else if (!interval && !load) {
+        d_.error(at, "missing 'interval' (e.g. 1 ms or uniform(200 us, 500 us)) or 'load' (e.g. 35 %)");
+        ok = false;
+    } else if (interval) {
+        if (auto spec = read_interval(*interval)) f.interval = *spec;
+        else ok = false;
+    } else if (auto ppm = detail::read_percent(d_, *load)) {
+        if (*ppm == 0 || *ppm > 1'000'000) {
+            d_.error(*load, "load must be in (0, 100] %, got '" + load->node.Scalar() + "'");
+            ok = false;
+        } else if (from_ok && f.size > 0) {
+            // Share of the source link's capacity, preamble, SFD and IFG included: 100 % is
+            // back-to-back frames. Rounded to the nearest ps.
+            const link_config* l = nullptr;
+            for (const link_config& c : s_.network.links)
+                if (c.a == f.from || c.b == f.from) l = &c;
+            if (l) {
+                const ps_t slot = frame_slot_time(f.size, l->rate_bps);
+                const auto num = static_cast<unsigned __int128>(slot) * 1'000'000 + *ppm / 2;
+                const ps_t t = static_cast<ps_t>(num / *ppm);
+                f.interval = {t, t};
+            }
+        }
+    } else ok = false;
+
+    if (auto v = m.get("start")) {
+        if (auto t = detail::read_time(d_, *v)) f.start = *t;
+        else ok = false;
+    }
+    if (ok) s_.network.best_effort.push_back(std::move(f));
+}
+
+// "1 ms" (fixed) or "uniform(200 us, 500 us)" (uniform in [a, b]); must be > 0.
+std::optional<interval_spec> scenario_reader::read_interval(const located& at) {
+    const auto text = detail::read_scalar(d_, at, "an interval, e.g. '1 ms' or 'uniform(200 us, 500 us)'");
+    if (!text) return std::nullopt;
+    interval_spec spec;
+    const std::string prefix = "uniform(";
+    if (text->compare(0, prefix.size(), prefix) == 0) {
+        // In a flow map "{ ..., interval: uniform(a, b) }" YAML splits the value at its comma.
+        if (text->find(')') == std::string::npos) {
+            d_.error(at, "'" + *text + "' is cut at its comma: in a { ... } map, quote it, e.g. interval: "
+                                       "\"uniform(200 us, 500 us)\"");
+            return std::nullopt;
+        }
+        const std::size_t comma = text->find(',');
+        if (text->back() != ')' || comma == std::string::npos || text->find(',', comma + 1) != std::string::npos) {
+            d_.error(at, "expected 'uniform(a, b)' with two times, got '" + *text + "'");
+            return std::nullopt;
+        }
+        const auto a = parse_time(text->substr(prefix.size(), comma - prefix.size()));
+        const auto b = parse_time(text->substr(comma + 1, text->size() - comma - 2));
+        if (!a || !b) {
+            d_.error(at, "in '" + *text + "': " + (!a ? a.error : b.error));
+            return std::nullopt;
+        }
+        if (*a > *b) {
+            d_.error(at, "uniform(a, b) needs a <= b, got '" + *text + "'");
+            return std::nullopt;
+        }
+        spec = {*a, *b};
+    } else {
+        const auto t = parse_time(*text);
+        if (!t) {
+            d_.error(at, t.error);
+            return std::nullopt;
+        }
+        spec = {*t, *t};
+    }
+    if (spec.min <= 0) {
+        d_.error(at, "the interval must be greater than 0, got '" + *text + "'");
+        return std::nullopt;
+    }
+    return spec;
+}
+
+// ---------------------------------------------------------------- traces
+
+void scenario_reader::read_traces(const located& at) {
+    const map_view m(d_, at, {"pcap", "snaplen", "stats"}, "a map of trace settings");
+    if (!m.valid()) return;
+    auto pcap = m.get("pcap");
+    // An empty list is a valid way to switch captures off (e.g. --set 'traces.pcap=[]').
+    if (pcap && pcap->node.IsSequence() && pcap->node.size() == 0) pcap.reset();
+    if (auto v = pcap)
+        if (auto points = detail::read_names(d_, *v))
+            for (const auto& [point, where] : *points) {
+                // "device" (all its ports) or "device.peer" (its port towards peer).
+                const std::size_t dot = point.find('.');
+                const std::string dev = point.substr(0, dot);
+                if (!known_device({dev, where}, " in the capture point '" + point + "'")) continue;
+                if (dot != std::string::npos) {
+                    const std::string peer = point.substr(dot + 1);
+                    if (!known_device({peer, where}, " in the capture point '" + point + "'")) continue;
+                    if (!link_between(dev, peer)) {
+                        d_.error(where, "no link between '" + dev + "' and '" + peer + "' (capture point '" + point + "')");
+                        continue;
+                    }
+                }
+                if (std::find(s_.traces.pcap.begin(), s_.traces.pcap.end(), point) == s_.traces.pcap.end())
+                    s_.traces.pcap.push_back(point);
+            }
+    if (auto v = m.get("snaplen")) {
+        if (const auto n = detail::read_size(d_, *v)) {
+            if (*n < eth_header_bytes || *n > 65535)
+                d_.error(*v, "snap length must be 14..65535 B (at least the Ethernet header), got " + std::to_string(*n) + " B");
+            else
+                s_.traces.snaplen = static_cast<std::uint32_t>(*n);
+        }
+    }
+    if (auto v = m.get("stats"))
+        if (auto b = detail::read_bool(d_, *v)) s_.traces.stats = *b;
+}
+
+// ---------------------------------------------------------------- entry points
+
+std::optional<YAML::Node> parse_yaml(const std::string& text, diagnostics& d) {
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        const source_pos pos = e.mark.line >= 0 ? source_pos{e.mark.line + 1, e.mark.column + 1} : source_pos{};
+        d.error(pos, "", "invalid YAML: " + e.msg);
+    } catch (const std::exception& e) {
+        d.error(source_pos{}, "", std::string("invalid YAML: ") + e.what());
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+load_result load_scenario_text(const std::string& yaml, const std::string& file, const load_options& options) {
+    diagnostics d(file);
+    load_result result;
+    try {
+        auto root = parse_yaml(yaml, d);
+        if (root) {
+            detail::apply_overrides(*root, options.overrides, d);
+            scenario_reader reader(d, file);
+            reader.read(*root);
+            if (d.count() == 0) result.value = reader.take();
+        }
+    } catch (const std::exception& e) {
+        // Not expected: every reader checks node types first. Still, never throw at the caller.
+        d.error(source_pos{}, "", std::string("internal error while reading the scenario: ") + e.what());
+    } catch (...) {
+        d.error(source_pos{}, "", "internal error while reading the scenario");
+    }
+    result.errors = d.take();
+    // In file order; problems without a position (--set, unreadable file) first.
+    std::stable_sort(result.errors.begin(), result.errors.end(), [](const diagnostic& x, const diagnostic& y) {
+        return std::tie(x.line, x.column) < std::tie(y.line, y.column);
+    });
+    return result;
+}
+
+load_result load_scenario_file(const std::string& path, const load_options& options) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        load_result r;
+        r.errors.push_back(diagnostic{path, 0, 0, "", "cannot open the file"});
+        return r;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return load_scenario_text(text.str(), path, options);
+}
+
+} // namespace tte::cosim

@@ -1,0 +1,929 @@
+// Scenario loader: the reference scenarios load with the right typed values; every kind of
+// error is reported with file, line, column and key path, all of them in one pass; --set
+// overrides; and no input, however broken, makes the loader throw or crash.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cosim/scenario/loader.h"
+#include "cosim/scenario/tt_plan.h"
+#include "tests/support/test_paths.h"
+
+namespace tte::cosim {
+namespace {
+
+constexpr ps_t us = ps_per_us;
+constexpr ps_t ns = ps_per_ns;
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string all_errors(const load_result& r) {
+    std::string out;
+    for (const diagnostic& d : r.errors) out += d.to_string() + "\n";
+    return out;
+}
+
+load_result load(const std::string& yaml, const load_options& options = {}) {
+    return load_scenario_text(yaml, "test.yaml", options);
+}
+
+// True if some diagnostic, printed without its file name, starts with `prefix`
+// ("LINE:COLUMN: path: message start").
+bool has_error(const load_result& r, const std::string& prefix) {
+    return std::any_of(r.errors.begin(), r.errors.end(), [&](const diagnostic& d) {
+        return d.to_string().compare(0, d.file.size() + 1 + prefix.size(), d.file + ":" + prefix) == 0;
+    });
+}
+
+// "LINE:COLUMN" of the first `needle` on line `line` (1-based) of `text`: positions for the
+// expectations found by plain text search, independently of the loader.
+std::string loc(const std::string& text, int line, const std::string& needle) {
+    std::istringstream in(text);
+    std::string l;
+    for (int i = 0; i < line; ++i) std::getline(in, l);
+    const std::size_t col = l.find(needle);
+    EXPECT_NE(col, std::string::npos) << "'" << needle << "' not on line " << line << ": " << l;
+    return std::to_string(line) + ":" + std::to_string(col + 1);
+}
+
+#define EXPECT_ERROR(result, prefix) EXPECT_TRUE(has_error(result, prefix)) << "want: " << (prefix) << "\ngot:\n" << all_errors(result)
+
+const virtual_link_config& vl_by_id(const scenario& s, std::uint16_t id) {
+    for (const auto& vl : s.network.virtual_links)
+        if (vl.id == id) return vl;
+    ADD_FAILURE() << "no VL " << id;
+    static virtual_link_config none;
+    return none;
+}
+
+// A small valid network to which tests append pieces: a, b, c around switch sw.
+const std::string base = R"(name: t
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: c, kind: end_system }
+    - { name: sw, kind: switch }
+  links:
+    - { ends: [a, sw], length: 1 m }
+    - { ends: [b, sw], length: 1 m }
+    - { ends: [c, sw], length: 1 m }
+)";
+
+// ------------------------------------------------------------------ reference scenarios
+
+class Star : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        result_ = load_scenario_file(test::source_path("topologies/star.yaml"));
+        ASSERT_TRUE(result_.ok()) << all_errors(result_);
+    }
+    const scenario& s() const { return *result_.value; }
+    load_result result_;
+};
+
+TEST_F(Star, TopLevelAndNetworkSettings) {
+    EXPECT_EQ(s().name, "star");
+    EXPECT_EQ(s().file, test::source_path("topologies/star.yaml"));
+    EXPECT_EQ(s().duration, 100 * ps_per_s);
+    EXPECT_EQ(s().seed, 1u);
+    const network_config& n = s().network;
+    EXPECT_EQ(n.rate_bps, 100'000'000u);
+    EXPECT_EQ(n.ct.marker, 0x03040506u);
+    EXPECT_EQ(n.ct.mask, 0xffffffffu);
+    EXPECT_EQ(n.cluster_cycle, 10 * ps_per_ms);
+    EXPECT_EQ(n.integration_cycle, 10 * ps_per_ms);
+    EXPECT_EQ(n.precision, 0);
+    EXPECT_EQ(n.switch_latency, 8 * us);
+    EXPECT_EQ(n.policy, egress_policy::timely_block);
+    EXPECT_EQ(n.timely_block_margin, 400 * ns);
+    EXPECT_EQ(n.rc_queue_frames, 10u);
+    EXPECT_EQ(n.be_queue_frames, 256u);
+}
+
+TEST_F(Star, Devices) {
+    const auto& d = s().network.devices;
+    ASSERT_EQ(d.size(), 4u);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(d[i].name, "node" + std::to_string(i + 1));
+        EXPECT_EQ(d[i].kind, device_kind::end_system);
+        EXPECT_EQ(d[i].mac, mac_address::from_u64(0x0A0000000001ULL + i));
+        EXPECT_EQ(d[i].policy, egress_policy::timely_block);
+        EXPECT_EQ(d[i].timely_block_margin, 400 * ns);
+        EXPECT_EQ(d[i].rc_queue_frames, 10u);
+    }
+    EXPECT_EQ(d[3].name, "switch1");
+    EXPECT_EQ(d[3].kind, device_kind::switch_device);
+    EXPECT_EQ(d[3].technology_latency, 8 * us);
+    EXPECT_EQ(d[3].forwarding, be_forwarding::learning);
+    EXPECT_EQ(s().find_device("switch1"), &d[3]);
+    EXPECT_EQ(s().device_index("node2"), 1);
+    EXPECT_EQ(s().device_index("nosuch"), -1);
+    EXPECT_EQ(s().find_device("nosuch"), nullptr);
+    // Positions point into the file (the flow map of each device).
+    EXPECT_GT(d[0].pos.line, 1);
+    EXPECT_EQ(d[1].pos.line, d[0].pos.line + 1);
+}
+
+TEST_F(Star, LinksPropagationFromLength) {
+    const auto& l = s().network.links;
+    ASSERT_EQ(l.size(), 3u);
+    EXPECT_EQ(l[0].a, "node1");
+    EXPECT_EQ(l[0].b, "switch1");
+    EXPECT_EQ(l[0].propagation, 100 * ns);   // 20 m
+    EXPECT_EQ(l[1].propagation, 50 * ns);    // 10 m
+    EXPECT_EQ(l[2].propagation, 25 * ns);    // 5 m
+    for (const auto& link : l) EXPECT_EQ(link.rate_bps, 100'000'000u);
+}
+
+TEST_F(Star, TimeTriggeredVirtualLinks) {
+    const auto& vl100 = vl_by_id(s(), 100);
+    EXPECT_EQ(vl100.cls, traffic_class::tt);
+    EXPECT_EQ(vl100.from, "node1");
+    EXPECT_EQ(vl100.to, (std::vector<std::string>{"node2", "node3"}));
+    EXPECT_EQ(vl100.routes, (std::vector<std::vector<std::string>>{{"node1", "switch1", "node2"},
+                                                                   {"node1", "switch1", "node3"}}));
+    EXPECT_EQ(vl100.size, 64u);
+    EXPECT_EQ(vl100.period, 5 * ps_per_ms);
+    EXPECT_EQ(vl100.offset, 1000 * us);
+    ASSERT_EQ(vl100.schedule.size(), 3u);
+    const tt_hop_override& sw = vl100.schedule.at("switch1");
+    EXPECT_EQ(*sw.window_start, 995'120 * ns);
+    EXPECT_EQ(*sw.window_end, 1'015'120 * ns);
+    EXPECT_EQ(*sw.send, 1'024'960 * ns);
+    EXPECT_EQ(*vl100.schedule.at("node2").window_start, 1020 * us);
+    EXPECT_EQ(*vl100.schedule.at("node3").window_end, 1040 * us);
+    EXPECT_FALSE(vl100.schedule.at("node3").send);
+
+    const auto& vl102 = vl_by_id(s(), 102);
+    EXPECT_EQ(vl102.to, (std::vector<std::string>{"node2"}));
+    EXPECT_EQ(vl102.period, 10 * ps_per_ms);
+    // CoRE4INET's period 1 starts 1 ms into the cycle: its times are shifted by 1 ms here.
+    EXPECT_EQ(vl102.offset, 2025 * us);
+    EXPECT_EQ(*vl102.schedule.at("switch1").window_start, 2'020'120 * ns);
+    EXPECT_EQ(*vl102.schedule.at("switch1").window_end, 2'040'120 * ns);
+    EXPECT_EQ(*vl102.schedule.at("switch1").send, 2'049'960 * ns);
+    EXPECT_EQ(*vl102.schedule.at("node2").window_start, 2045 * us);
+    EXPECT_EQ(*vl102.schedule.at("node2").window_end, 2065 * us);
+}
+
+TEST_F(Star, RateConstrainedVirtualLink) {
+    const auto& vl = vl_by_id(s(), 101);
+    EXPECT_EQ(vl.cls, traffic_class::rc);
+    EXPECT_EQ(vl.from, "node2");
+    EXPECT_EQ(vl.to, (std::vector<std::string>{"node3"}));
+    EXPECT_EQ(vl.routes, (std::vector<std::vector<std::string>>{{"node2", "switch1", "node3"}}));
+    EXPECT_EQ(vl.bag, 900 * us);
+    EXPECT_EQ(vl.jitter, 20 * us);
+    EXPECT_EQ(vl.bag - vl.jitter, 880 * us);   // the policing gap of the reference
+    EXPECT_EQ(vl.interval, 1 * ps_per_ms);
+    EXPECT_EQ(vl.start, 0);
+    EXPECT_EQ(vl.priority, 0);
+    EXPECT_EQ(vl.size, 64u);
+}
+
+TEST_F(Star, BestEffortAndTraces) {
+    const auto& be = s().network.best_effort;
+    ASSERT_EQ(be.size(), 3u);
+    const std::vector<std::pair<std::string, std::string>> ends{{"node1", "node2"}, {"node2", "node3"}, {"node3", "node1"}};
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(be[i].from, ends[i].first);
+        EXPECT_EQ(be[i].to, ends[i].second);
+        EXPECT_EQ(be[i].name, ends[i].first + "->" + ends[i].second);
+        EXPECT_EQ(be[i].size, 1518u);
+        EXPECT_EQ(be[i].interval.min, 200 * us);
+        EXPECT_EQ(be[i].interval.max, 500 * us);
+        EXPECT_EQ(be[i].start, 0);
+    }
+    EXPECT_EQ(s().traces.pcap, (std::vector<std::string>{"switch1", "node1"}));
+    EXPECT_EQ(s().traces.snaplen, 128u);
+    EXPECT_TRUE(s().traces.stats);
+}
+
+TEST_F(Star, PlanMatchesTheReferenceTiming) {
+    const auto plan = plan_tt(s());
+    ASSERT_EQ(plan.size(), 2u);
+    const tt_vl_plan& p100 = plan[0];
+    EXPECT_EQ(p100.id, 100);
+    ASSERT_EQ(p100.hops.size(), 3u);
+    EXPECT_EQ(p100.hops[0].send, 1000 * us);
+    EXPECT_EQ(p100.hops[0].arrival, 1'005'860 * ns);   // 5.76 us on the wire + 100 ns
+    EXPECT_EQ(p100.hops[1].send, 1'024'960 * ns);      // the switch's scheduled send
+    EXPECT_EQ(p100.hops[1].send - p100.hops[0].send, 24'960 * ns);
+    EXPECT_TRUE(find_tt_conflicts(s(), plan).empty());
+    // Every arrival lies in its receive window.
+    for (const auto& p : plan)
+        for (const auto& h : p.hops) {
+            EXPECT_GE(h.arrival, h.window_start) << p.id << " " << h.device << "->" << h.next;
+            EXPECT_LE(h.arrival, h.window_end) << p.id << " " << h.device << "->" << h.next;
+        }
+}
+
+TEST(DelayVsSize, LoadsWithDerivedTiming) {
+    const auto r = load_scenario_file(test::source_path("topologies/delay_vs_size.yaml"));
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    EXPECT_EQ(s.duration, ps_per_s);
+    ASSERT_EQ(s.network.devices.size(), 3u);
+    EXPECT_EQ(s.network.devices[2].mac.to_string(), "0A-00-00-00-00-03");   // default MAC by index
+    const auto& vl = vl_by_id(s, 10);
+    EXPECT_EQ(vl.period, ps_per_ms);
+    EXPECT_EQ(vl.size, 64u);
+    EXPECT_EQ(vl.routes, (std::vector<std::vector<std::string>>{{"sender", "switch1", "receiver"}}));
+    EXPECT_EQ(s.network.cluster_cycle, ps_per_ms);   // lcm of the one period
+    ASSERT_EQ(s.network.best_effort.size(), 1u);
+    // 100 % load: back-to-back 1518 B frames, 1538 byte times each.
+    EXPECT_EQ(s.network.best_effort[0].interval.min, 1538 * 80 * ns);
+    EXPECT_EQ(s.network.best_effort[0].interval.max, 1538 * 80 * ns);
+}
+
+TEST(DelayVsSize, SizeSweepByOverride) {
+    for (const char* size : {"64 B", "512 B", "1518 B"}) {
+        load_options o;
+        o.overrides = {{"network.virtual_links.10.size", size}};
+        const auto r = load_scenario_file(test::source_path("topologies/delay_vs_size.yaml"), o);
+        ASSERT_TRUE(r.ok()) << size << "\n" << all_errors(r);
+        EXPECT_EQ(std::to_string(vl_by_id(*r.value, 10).size) + " B", size);
+    }
+}
+
+// ------------------------------------------------------------------ defaults
+
+TEST(Defaults, FilledFromTheNetworkLevel) {
+    const auto r = load(base + R"(  switch_latency: 3 us
+  policy: shuffling
+  timely_block_margin: 1 us
+  be_queue: 32
+  rc_queue: 4
+  virtual_links:
+    - { id: 0x10, class: TT, from: a, to: b, size: 100 B, period: 2 ms }
+    - { id: 17, class: TT, from: a, to: c, size: 100 B, period: 3 ms, offset: 1.5 ms }
+    - { id: 18, class: RC, from: b, to: [a, c], size: 64 B, bag: 2 ms }
+  best_effort:
+    - { from: a, to: b, size: 64 B, interval: 1 ms }
+    - { from: a, to: b, size: 64 B, load: 50 % }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    EXPECT_EQ(s.seed, 1u);
+    EXPECT_EQ(s.network.rate_bps, 100'000'000u);
+    EXPECT_EQ(s.network.ct.marker, 0x03040506u);
+    EXPECT_EQ(s.network.ct.mask, 0xffffffffu);
+    EXPECT_EQ(s.network.cluster_cycle, 6 * ps_per_ms);   // lcm(2 ms, 3 ms)
+    EXPECT_EQ(s.network.integration_cycle, 6 * ps_per_ms);
+    for (const auto& d : s.network.devices) {
+        EXPECT_EQ(d.policy, egress_policy::shuffling);
+        EXPECT_EQ(d.timely_block_margin, 1 * us);
+        EXPECT_EQ(d.be_queue_frames, 32u);
+        EXPECT_EQ(d.rc_queue_frames, 4u);
+    }
+    // Network settings apply even though they come after the devices in the file.
+    EXPECT_EQ(s.find_device("sw")->technology_latency, 3 * us);
+    EXPECT_EQ(s.find_device("a")->mac.to_string(), "0A-00-00-00-00-01");
+    EXPECT_EQ(s.find_device("sw")->mac.to_string(), "0A-00-00-00-00-04");
+    EXPECT_EQ(s.network.links[0].rate_bps, 100'000'000u);
+    const auto& tt16 = vl_by_id(s, 16);
+    EXPECT_EQ(tt16.offset, 0);
+    EXPECT_TRUE(tt16.schedule.empty());
+    const auto& rc = vl_by_id(s, 18);
+    EXPECT_EQ(rc.jitter, 0);
+    EXPECT_EQ(rc.interval, 2 * ps_per_ms);   // = bag
+    EXPECT_EQ(rc.priority, 0);
+    EXPECT_EQ(rc.routes.size(), 2u);
+    EXPECT_EQ(s.network.best_effort[0].name, "a->b");
+    EXPECT_EQ(s.network.best_effort[1].name, "a->b#2");
+    EXPECT_EQ(s.network.best_effort[0].interval.min, ps_per_ms);
+    EXPECT_EQ(s.network.best_effort[1].interval.min, 2 * 84 * 80 * ns);   // 50 % of 64 B slots
+    EXPECT_TRUE(s.traces.pcap.empty());
+    EXPECT_TRUE(s.traces.stats);
+}
+
+TEST(Defaults, ClusterCycleWithoutTt) {
+    auto r = load(base);
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->network.cluster_cycle, 10 * ps_per_ms);
+    EXPECT_EQ(r.value->network.integration_cycle, 10 * ps_per_ms);
+    r = load(base + "  integration_cycle: 1 ms\n");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->network.cluster_cycle, 1 * ps_per_ms);
+    EXPECT_EQ(r.value->network.integration_cycle, 1 * ps_per_ms);
+}
+
+TEST(Defaults, PerDeviceSettingsOverrideTheNetwork) {
+    const auto r = load(R"(name: t
+duration: 1 s
+network:
+  rate: 1 Gbit/s
+  devices:
+    - { name: a, kind: end_system, policy: preemption, margin: 80 ns, be_queue: 8, rc_queue: 2, mac: "0a:00:00:00:00:99" }
+    - { name: sw, kind: switch, latency: 2 us, forwarding: static, policy: shuffling }
+    - { name: b, kind: end_system }
+  links:
+    - { ends: [a, sw], delay: 1 ns, rate: 100 Mbit/s }
+    - { ends: [sw, b], length: 1.5 km }
+traces: { pcap: [sw.b, a], stats: false }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    const device_config& a = *s.find_device("a");
+    EXPECT_EQ(a.policy, egress_policy::preemption);
+    EXPECT_EQ(a.timely_block_margin, 80 * ns);
+    EXPECT_EQ(a.be_queue_frames, 8u);
+    EXPECT_EQ(a.rc_queue_frames, 2u);
+    EXPECT_EQ(a.mac.to_string(), "0A-00-00-00-00-99");
+    const device_config& sw = *s.find_device("sw");
+    EXPECT_EQ(sw.technology_latency, 2 * us);
+    EXPECT_EQ(sw.forwarding, be_forwarding::static_tables);
+    EXPECT_EQ(sw.policy, egress_policy::shuffling);
+    EXPECT_EQ(s.find_device("b")->policy, egress_policy::timely_block);
+    EXPECT_EQ(s.network.links[0].rate_bps, 100'000'000u);
+    EXPECT_EQ(s.network.links[0].propagation, 1 * ns);
+    EXPECT_EQ(s.network.links[1].rate_bps, 1'000'000'000u);
+    EXPECT_EQ(s.network.links[1].propagation, 7'500 * ns);
+    EXPECT_EQ(s.traces.pcap, (std::vector<std::string>{"sw.b", "a"}));
+    EXPECT_FALSE(s.traces.stats);
+}
+
+TEST(Routes, ExplicitRoutesAreStoredInDestinationOrder) {
+    const auto r = load(R"(name: t
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: c, kind: end_system }
+    - { name: s1, kind: switch }
+    - { name: s2, kind: switch }
+  links:
+    - { ends: [a, s1], length: 1 m }
+    - { ends: [s1, s2], length: 1 m }
+    - { ends: [s1, b], length: 1 m }
+    - { ends: [s2, c], length: 1 m }
+  virtual_links:
+    - { id: 1, class: RC, from: a, to: [b, c], size: 64 B, bag: 1 ms, route: [[a, s1, s2, c], [a, s1, b]] }
+    - { id: 2, class: RC, from: a, to: c, size: 64 B, bag: 1 ms, route: [a, s1, s2, c] }
+    - { id: 3, class: RC, from: c, to: [a, b], size: 64 B, bag: 1 ms }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(vl_by_id(*r.value, 1).routes,
+              (std::vector<std::vector<std::string>>{{"a", "s1", "b"}, {"a", "s1", "s2", "c"}}));
+    EXPECT_EQ(vl_by_id(*r.value, 2).routes, (std::vector<std::vector<std::string>>{{"a", "s1", "s2", "c"}}));
+    EXPECT_EQ(vl_by_id(*r.value, 3).routes,
+              (std::vector<std::vector<std::string>>{{"c", "s2", "s1", "a"}, {"c", "s2", "s1", "b"}}));
+}
+
+TEST(Routes, ShortestPathPrefersFewerHopsThenFileOrder) {
+    // a - s1 - s2 - b and a - s1 - s3 - s2 - b: the two-switch path wins; with two equal paths
+    // (via s2 or s3 to s4), the link listed first wins.
+    const auto r = load(R"(name: t
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: s1, kind: switch }
+    - { name: s2, kind: switch }
+    - { name: s3, kind: switch }
+    - { name: s4, kind: switch }
+  links:
+    - { ends: [a, s1], length: 1 m }
+    - { ends: [s1, s3], length: 1 m }
+    - { ends: [s1, s2], length: 1 m }
+    - { ends: [s3, s4], length: 1 m }
+    - { ends: [s2, s4], length: 1 m }
+    - { ends: [s4, b], length: 1 m }
+  virtual_links:
+    - { id: 1, class: TT, from: a, to: b, size: 64 B, period: 1 ms }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(vl_by_id(*r.value, 1).routes, (std::vector<std::vector<std::string>>{{"a", "s1", "s3", "s4", "b"}}));
+}
+
+// ------------------------------------------------------------------ errors, one by one
+
+TEST(Errors, DiagnosticFormat) {
+    diagnostic d{"f.yaml", 3, 7, "network.rate", "bad"};
+    EXPECT_EQ(d.to_string(), "f.yaml:3:7: network.rate: bad");
+    d.line = d.column = 0;
+    d.path = "--set network.rate";
+    EXPECT_EQ(d.to_string(), "f.yaml: --set network.rate: bad");
+    d.path = "";
+    EXPECT_EQ(d.to_string(), "f.yaml: <document>: bad");
+}
+
+TEST(Errors, ErrorsCarryTheFileNameAndNoScenario) {
+    const auto r = load_scenario_text("name: x\n", "some/dir/x.yaml");
+    EXPECT_FALSE(r.ok());
+    EXPECT_FALSE(r.value.has_value());
+    ASSERT_FALSE(r.errors.empty());
+    for (const auto& e : r.errors) EXPECT_EQ(e.file, "some/dir/x.yaml");
+}
+
+TEST(Errors, UnknownKeyInsideAVirtualLink) {
+    const std::string yaml = base + R"(  virtual_links:
+    - id: 1
+      class: TT
+      from: a
+      to: b
+      size: 64 B
+      period: 1 ms
+      ofset: 5 us
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 20, "ofset") + ": network.virtual_links[0].ofset: unknown key 'ofset' (did you mean 'offset'?)");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+}
+
+TEST(Errors, DuplicateCtIdNamesTheFirst) {
+    const std::string yaml = base + R"(  virtual_links:
+    - { id: 7, class: RC, from: a, to: b, size: 64 B, bag: 1 ms }
+    - { id: 0x7, class: RC, from: a, to: c, size: 64 B, bag: 1 ms }
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 15, "0x7") + ": network.virtual_links[1].id: duplicate CT-ID 7 (first at line 14)");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+}
+
+TEST(Errors, TtConflictNamesBothVlsTheDeviceAndThePort) {
+    const std::string yaml = base + R"(  virtual_links:
+    - { id: 1, class: TT, from: a, to: b, size: 64 B, period: 1 ms, offset: 10 us }
+    - { id: 2, class: TT, from: c, to: b, size: 64 B, period: 2 ms, offset: 1012 us }
+)";
+    const auto r = load(yaml);
+    // Both reach sw at +5.765 us and leave at +13.765 us: VL 1 at 1023.765 us (its second
+    // period), VL 2 at 1025.765 us, 2 us later, inside VL 1's 6.72 us slot.
+    EXPECT_ERROR(r, loc(yaml, 15, "{") + ": network.virtual_links[1]: TT VL 1 and VL 2 overlap on the egress port of 'sw' towards 'b' "
+                    "at 1025.765 us in the cluster cycle of 2 ms");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+}
+
+TEST(Errors, SwitchSendBeforeWindowEndPlusLatency) {
+    const std::string yaml = base + R"(  virtual_links:
+    - id: 1
+      class: TT
+      from: a
+      to: b
+      size: 64 B
+      period: 1 ms
+      schedule:
+        sw: { window: [0 us, 10 us], send: 17.999999 us }
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 21, "17.999999") + ": network.virtual_links[0].schedule.sw.send: send 17.999999 us is earlier than the end of the "
+                    "receive window 10 us + the technology latency 8 us = 18 us");
+    // Exactly window end + latency is fine.
+    load_options o;
+    o.overrides = {{"network.virtual_links.1.schedule.sw.send", "18 us"}};
+    const auto fixed = load(yaml, o);
+    EXPECT_TRUE(fixed.ok()) << all_errors(fixed);
+}
+
+TEST(Errors, SendCheckUsesTheDerivedWindowWhenNoneIsGiven) {
+    const std::string yaml = base + R"(  virtual_links:
+    - { id: 1, class: TT, from: a, to: b, size: 64 B, period: 1 ms, schedule: { sw: { send: 10 us } } }
+)";
+    const auto r = load(yaml);
+    // Arrival at sw = 5.76 us + 5 ns; + 8 us latency = 13.765 us.
+    EXPECT_ERROR(r, loc(yaml, 14, "10 us") + ": network.virtual_links[0].schedule.sw.send: send 10 us is earlier than the end of the "
+                    "receive window (derived) 5.765 us + the technology latency 8 us = 13.765 us");
+}
+
+TEST(Errors, PrecisionWidensTheDerivedWindowForTheSendCheck) {
+    const std::string vl = R"(  virtual_links:
+    - { id: 1, class: TT, from: a, to: b, size: 64 B, period: 1 ms, schedule: { sw: { send: 14 us } } }
+)";
+    EXPECT_TRUE(load(base + vl).ok());
+    load_options o;
+    o.overrides = {{"network.precision", "500 ns"}};
+    EXPECT_ERROR(load(base + vl, o), loc(base + vl, 14, "14 us") +
+                                         ": network.virtual_links[0].schedule.sw.send: send 14 us is earlier than the "
+                                         "end of the receive window (derived) 6.265 us");
+}
+
+TEST(Errors, EveryDestinationUnreachable) {
+    const std::string yaml = R"(name: t
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: c, kind: end_system }
+    - { name: s1, kind: switch }
+    - { name: s2, kind: switch }
+  links:
+    - { ends: [a, s1], length: 1 m }
+    - { ends: [b, s2], length: 1 m }
+    - { ends: [c, s2], length: 1 m }
+  virtual_links:
+    - { id: 1, class: TT, from: a, to: [b, c], size: 64 B, period: 1 ms }
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 15, "b, c]") + ": network.virtual_links[0].to[0]: destination 'b' is unreachable from 'a'");
+    EXPECT_ERROR(r, loc(yaml, 15, "c]") + ": network.virtual_links[0].to[1]: destination 'c' is unreachable from 'a'");
+    EXPECT_EQ(r.errors.size(), 2u) << all_errors(r);
+}
+
+TEST(Errors, EndSystemsDoNotForward) {
+    // a - b is a direct link; c hangs off sw. a cannot reach c through b.
+    const std::string yaml = R"(name: t
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: c, kind: end_system }
+    - { name: sw, kind: switch }
+  links:
+    - { ends: [a, b], length: 1 m }
+    - { ends: [c, sw], length: 1 m }
+  virtual_links:
+    - { id: 1, class: RC, from: a, to: [b, c], size: 64 B, bag: 1 ms }
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 13, "c]") + ": network.virtual_links[0].to[1]: destination 'c' is unreachable from 'a'");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+}
+
+TEST(Errors, ValuesNotSetByTheFileHaveNoFollowOnErrors) {
+    // A VL with a bad field is not routed or scheduled, so it adds no second-hand errors.
+    const std::string yaml = base + R"(  virtual_links:
+    - { id: 1, class: TT, from: a, to: b, size: 64 B, period: 1 ms, offset: 0 us }
+    - { id: 2, class: TT, from: a, to: b, size: 64 B, period: 1 ms, offset: 0 us, bag: 1 ms }
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 15, "bag") + ": network.virtual_links[1].bag: 'bag' applies to RC virtual links only");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+}
+
+TEST(Errors, UnquotedUniformInAFlowMapIsExplained) {
+    const std::string yaml = base + R"(  best_effort:
+    - { from: a, to: b, size: 64 B, interval: uniform(200 us, 500 us) }
+    - from: a
+      to: b
+      size: 64 B
+      interval: uniform(200 us, 500 us)
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 14, "uniform") + ": network.best_effort[0].interval: 'uniform(200 us' is cut at its comma");
+    EXPECT_ERROR(r, loc(yaml, 14, "500") + ": network.best_effort[0].500 us): unknown key");
+    EXPECT_EQ(r.errors.size(), 2u) << all_errors(r);   // the block form needs no quotes
+}
+
+TEST(Errors, EmptyValuesAreReportedAtTheirKey) {
+    const auto r = load("name:\nduration: 1 s\nnetwork:\n  devices:\n  links: []\n");
+    EXPECT_ERROR(r, "1:1: name: missing value: expected a name");
+    EXPECT_ERROR(r, "4:3: network.devices: expected a list of devices, got an empty value");
+}
+
+TEST(Errors, ManyErrorsInOneFileAreAllReported) {
+    const std::string y = R"(name: many
+duration: 0 s
+seed: x
+network:
+  rate: 42 Mbit/s
+  precision: 1 parsec
+  devices:
+    - { name: a, kind: end_system }
+    - { name: a, kind: end_system }
+    - { name: sw, kind: hub }
+    - { name: b, kind: end_system, colour: red }
+  links:
+    - { ends: [a, sw], length: 1 m }
+    - { ends: [b, nowhere], length: 1 m }
+  virtual_links:
+    - { id: 1, class: TT, from: a, to: b, size: 9000 B, period: 1 ms }
+    - { id: 2, class: RC, from: a, to: b, size: 64 B, bag: 1 ms, jitter: 2 ms }
+  best_effort:
+    - { from: a, to: b, size: 64 B, load: 101 % }
+traces:
+  pcap: [ghost]
+  stats: 1
+)";
+    const auto r = load(y);
+    // Devices 'a' and 'b' are left without links (their links name an unknown device): that
+    // is said once per device, not again as "unreachable" for each VL and flow.
+    const std::vector<std::string> expected{
+        loc(y, 2, "0 s") + ": duration: must be greater than 0",
+        loc(y, 3, "x") + ": seed: 'x' is not an integer",
+        loc(y, 5, "42") + ": network.rate: link rate must be 10, 100 or 1000 Mbit/s",
+        loc(y, 6, "1 parsec") + ": network.precision: unknown unit 'parsec'",
+        loc(y, 8, "a,") + ": network.devices[0].name: end system 'a' has no link",
+        loc(y, 9, "a,") + ": network.devices[1].name: duplicate device name 'a' (first at line 8)",
+        loc(y, 10, "hub") + ": network.devices[2].kind: unknown value 'hub'",
+        loc(y, 11, "b,") + ": network.devices[3].name: end system 'b' has no link",
+        loc(y, 11, "colour") + ": network.devices[3].colour: unknown key 'colour'",
+        loc(y, 13, "sw]") + ": network.links[0].ends[1]: unknown device 'sw'",
+        loc(y, 14, "nowhere") + ": network.links[1].ends[1]: unknown device 'nowhere'",
+        loc(y, 16, "9000 B") + ": network.virtual_links[0].size: frame size must be 64..1518 B",
+        loc(y, 17, "2 ms") + ": network.virtual_links[1].jitter: jitter 2 ms must be less than the BAG 1 ms",
+        loc(y, 19, "101 %") + ": network.best_effort[0].load: load must be in (0, 100] %",
+        loc(y, 21, "ghost") + ": traces.pcap[0]: unknown device 'ghost'",
+        loc(y, 22, "1") + ": traces.stats: expected true or false, got '1'",
+    };
+    for (const auto& e : expected) EXPECT_ERROR(r, e);
+    EXPECT_EQ(r.errors.size(), expected.size()) << all_errors(r);
+    // In file order.
+    EXPECT_TRUE(std::is_sorted(r.errors.begin(), r.errors.end(), [](const diagnostic& x, const diagnostic& y) {
+        return std::tie(x.line, x.column) < std::tie(y.line, y.column);
+    }));
+}
+
+// Every file under broken/ lists the diagnostics it must produce, one "# expect:" line each.
+class BrokenFiles : public ::testing::TestWithParam<std::string> {};
+
+std::vector<std::string> broken_files() {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(test::source_path("tests/cosim/scenario/broken")))
+        if (e.path().extension() == ".yaml") out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+TEST_P(BrokenFiles, ProducesExactlyTheExpectedDiagnostics) {
+    const std::string path = test::source_path("tests/cosim/scenario/broken/" + GetParam());
+    std::vector<std::string> expected;
+    std::istringstream text(read_text(path));
+    for (std::string line; std::getline(text, line);)
+        if (line.rfind("# expect: ", 0) == 0) expected.push_back(line.substr(10));
+    ASSERT_FALSE(expected.empty()) << "no '# expect:' lines in " << path;
+
+    const auto r = load_scenario_file(path);
+    EXPECT_FALSE(r.ok());
+    std::vector<bool> used(r.errors.size(), false);
+    for (const std::string& e : expected) {
+        bool found = false;
+        for (std::size_t i = 0; i < r.errors.size() && !found; ++i) {
+            const std::string full = path + ":" + e;
+            if (!used[i] && r.errors[i].to_string().compare(0, full.size(), full) == 0) used[i] = found = true;
+        }
+        EXPECT_TRUE(found) << "expected " << e << "\ngot:\n" << all_errors(r);
+    }
+    EXPECT_EQ(r.errors.size(), expected.size()) << all_errors(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BrokenFiles, ::testing::ValuesIn(broken_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = info.param.substr(0, info.param.size() - 5);
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
+
+TEST(BrokenFilesList, CoversTheErrorKinds) {
+    const auto files = broken_files();
+    for (const char* f : {"yaml_syntax.yaml", "empty.yaml", "keys.yaml", "missing_keys.yaml", "wrong_types.yaml",
+                          "units.yaml", "devices.yaml", "links.yaml", "virtual_links.yaml", "routes.yaml",
+                          "cycles.yaml", "tt_schedule.yaml", "tt_conflict.yaml", "best_effort.yaml", "traces.yaml"})
+        EXPECT_NE(std::find(files.begin(), files.end(), f), files.end()) << f;
+}
+
+// ------------------------------------------------------------------ overrides
+
+class Overrides : public ::testing::Test {
+  protected:
+    load_result load_star(std::vector<std::pair<std::string, std::string>> sets) {
+        load_options o;
+        o.overrides = std::move(sets);
+        return load_scenario_file(test::source_path("topologies/star.yaml"), o);
+    }
+};
+
+TEST_F(Overrides, ScalarsByNameIdAndIndex) {
+    const auto r = load_star({{"duration", "10 s"},
+                              {"seed", "7"},
+                              {"network.devices.switch1.latency", "4 us"},
+                              {"network.virtual_links.100.offset", "2 ms"},
+                              {"network.virtual_links[2].bag", "800 us"},
+                              {"network.virtual_links.0x66.size", "128 B"},
+                              {"network.devices.0.mac", "0A-00-00-00-01-01"},
+                              {"network.best_effort[1].interval", "3 ms"},
+                              {"traces.stats", "false"}});
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    EXPECT_EQ(s.duration, 10 * ps_per_s);
+    EXPECT_EQ(s.seed, 7u);
+    EXPECT_EQ(s.find_device("switch1")->technology_latency, 4 * us);
+    EXPECT_EQ(vl_by_id(s, 100).offset, 2 * ps_per_ms);
+    EXPECT_EQ(vl_by_id(s, 101).bag, 800 * us);
+    EXPECT_EQ(vl_by_id(s, 102).size, 128u);
+    EXPECT_EQ(s.find_device("node1")->mac.to_string(), "0A-00-00-00-01-01");
+    EXPECT_EQ(s.network.best_effort[1].interval.min, 3 * ps_per_ms);
+    EXPECT_FALSE(s.traces.stats);
+}
+
+TEST_F(Overrides, NewKeysAndFlowValues) {
+    const auto r = load_star({{"network.precision", "100 ns"},
+                              {"network.virtual_links.101.priority", "3"},
+                              {"network.best_effort.0.to", "node3"},
+                              {"traces.pcap", "[switch1.node2, node1]"}});
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->network.precision, 100 * ns);
+    EXPECT_EQ(vl_by_id(*r.value, 101).priority, 3);
+    EXPECT_EQ(r.value->network.best_effort[0].to, "node3");
+    EXPECT_EQ(r.value->traces.pcap, (std::vector<std::string>{"switch1.node2", "node1"}));
+}
+
+TEST_F(Overrides, UniformIntervalNeedsNoQuotes) {
+    const auto r = load_star({{"network.best_effort[2].interval", "uniform(1 ms, 2 ms)"}});
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->network.best_effort[2].interval.min, 1 * ps_per_ms);
+    EXPECT_EQ(r.value->network.best_effort[2].interval.max, 2 * ps_per_ms);
+}
+
+TEST_F(Overrides, TheLastOverrideOfAKeyWins) {
+    const auto r = load_star({{"seed", "abc"}, {"seed", "9"}});
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->seed, 9u);
+}
+
+TEST_F(Overrides, BadValuesAreReportedAsTheOverride) {
+    const auto r = load_star({{"duration", "abc"}, {"network.virtual_links.100.period", "5"}});
+    ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+    EXPECT_EQ(r.errors[0].line, 0);
+    EXPECT_EQ(r.errors[0].path, "--set duration");
+    EXPECT_NE(r.errors[0].message.find("'abc' is not a number"), std::string::npos);
+    EXPECT_EQ(r.errors[1].path, "--set network.virtual_links.100.period");
+    EXPECT_NE(r.errors[1].message.find("missing unit"), std::string::npos);
+    EXPECT_EQ(r.errors[1].to_string().rfind(test::source_path("topologies/star.yaml") +
+                                                ": --set network.virtual_links.100.period: missing unit",
+                                            0),
+              0u);
+}
+
+TEST_F(Overrides, CrossChecksTriggeredByAnOverrideKeepTheirFilePositions) {
+    // A longer switch latency makes the file's scheduled sends too early.
+    const auto r = load_star({{"network.devices.switch1.latency", "10 us"}});
+    ASSERT_EQ(r.errors.size(), 2u) << all_errors(r);
+    for (const auto& e : r.errors) {
+        EXPECT_GT(e.line, 0);
+        EXPECT_NE(e.path.find(".schedule.switch1.send"), std::string::npos);
+    }
+    // An overridden value that is itself the problem is reported as the override.
+    const auto r2 = load_star({{"network.virtual_links.100.offset", "6 ms"}});
+    ASSERT_EQ(r2.errors.size(), 1u) << all_errors(r2);
+    EXPECT_EQ(r2.errors[0].path, "--set network.virtual_links.100.offset");
+    EXPECT_NE(r2.errors[0].message.find("less than the period"), std::string::npos);
+}
+
+TEST_F(Overrides, NonExistentTargets) {
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {"network.nosuch.x", "1"},                   // missing parent
+        {"network.devices.nosuch.latency", "1 us"},  // no such element
+        {"network.virtual_links[9].offset", "1 us"}, // index out of range
+        {"network.rate.x", "1"},                     // parent is a scalar
+        {"network..rate", "1"},                      // malformed
+        {"", "1"},
+        {"network.virtual_links[x].offset", "1"},
+        {"traces.pcap", "[unclosed"},               // value does not parse
+    };
+    for (const auto& b : bad) {
+        const auto r = load_star({b});
+        ASSERT_EQ(r.errors.size(), 1u) << b.first << "\n" << all_errors(r);
+        EXPECT_EQ(r.errors[0].path, "--set " + b.first);
+        EXPECT_EQ(r.errors[0].line, 0);
+    }
+    // A new key that is not a scenario key is an unknown key, reported as the override.
+    const auto r = load_star({{"network.colour", "red"}});
+    ASSERT_EQ(r.errors.size(), 1u) << all_errors(r);
+    EXPECT_EQ(r.errors[0].path, "--set network.colour");
+    EXPECT_NE(r.errors[0].message.find("unknown key 'colour'"), std::string::npos);
+}
+
+TEST_F(Overrides, OnAnEmptyDocument) {
+    load_options o;
+    o.overrides = {{"duration", "1 s"}};
+    const auto r = load("", o);
+    EXPECT_FALSE(r.ok());
+    EXPECT_GE(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].path, "--set duration");
+}
+
+// ------------------------------------------------------------------ robustness
+
+// Loading must never throw and every diagnostic must be well formed.
+void expect_graceful(const std::string& text, const std::string& what) {
+    load_result r;
+    ASSERT_NO_THROW(r = load_scenario_text(text, "fuzz.yaml")) << what;
+    if (r.ok()) return;
+    EXPECT_FALSE(r.errors.empty()) << what;
+    for (const auto& e : r.errors) {
+        EXPECT_EQ(e.file, "fuzz.yaml");
+        EXPECT_GE(e.line, 0);
+        EXPECT_GE(e.column, 0);
+        EXPECT_FALSE(e.message.empty()) << what;
+    }
+}
+
+TEST(Robustness, EmptyAndTrivialInputs) {
+    for (const char* text : {"", " ", "\n\n", "#", "---", "...", "~", "null", "42", "'x'", "[]", "{}", "[1, 2]",
+                             "- a\n- b", "name", "name: [", "\t", "\xEF\xBB\xBF", "network: 5", "network: []",
+                             "network: { devices: 3, links: {} }", "? a", ": b", "&a [*a]", "*x", "!!binary abc"})
+        expect_graceful(text, std::string("input: ") + text);
+    EXPECT_EQ(load("").errors.size(), 1u);
+    EXPECT_EQ(load("").errors[0].message.substr(0, 21), "the scenario is empty");
+}
+
+TEST(Robustness, BinaryGarbage) {
+    std::mt19937 rng(12345);
+    for (int round = 0; round < 200; ++round) {
+        std::string text(static_cast<std::size_t>(rng() % 2000), '\0');
+        for (char& c : text) c = static_cast<char>(rng() & 0xff);
+        expect_graceful(text, "random bytes, round " + std::to_string(round));
+    }
+    expect_graceful(std::string("name: x\0duration: 1 s\n", 22), "embedded NUL");
+}
+
+TEST(Robustness, DeeplyNestedInput) {
+    for (std::size_t depth : {100u, 5000u, 100000u}) {
+        expect_graceful(std::string(depth, '['), "open lists " + std::to_string(depth));
+        expect_graceful(std::string(depth, '[') + std::string(depth, ']'), "nested lists");
+        std::string maps;
+        for (std::size_t i = 0; i < depth; ++i) maps += "{a: ";
+        expect_graceful(maps, "open maps");
+        std::string block = "network:\n";
+        for (std::size_t i = 0; i < std::min<std::size_t>(depth, 3000); ++i) block += std::string(i + 2, ' ') + "- \n";
+        expect_graceful(block, "block lists");
+    }
+    // Deep nesting where the loader descends: routes, schedule, names.
+    expect_graceful(base + "  virtual_links:\n    - { id: 1, class: RC, from: a, to: b, size: 64 B, bag: 1 ms, route: " +
+                        std::string(500, '[') + std::string(500, ']') + " }\n",
+                    "deep route");
+    expect_graceful(base + "  virtual_links:\n    - { id: 1, class: TT, from: a, to: " + std::string(300, '[') + "b" +
+                        std::string(300, ']') + ", size: 64 B, period: 1 ms, schedule: { sw: { window: [[[[1 us]]], 2 us] } } }\n",
+                    "deep names");
+}
+
+TEST(Robustness, AliasesAndAnchors) {
+    expect_graceful(base + "  best_effort:\n    - &f { from: a, to: b, size: 64 B, load: 1 % }\n    - *f\n    - *f\n",
+                    "aliased flows");
+    // An alias bomb: lists of lists by reference. The loader only walks known shapes.
+    std::string bomb = "a: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int i = 1; i < 20; ++i)
+        bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*a" + std::to_string(i - 1) + ", *a" +
+                std::to_string(i - 1) + ", *a" + std::to_string(i - 1) + "]\n";
+    expect_graceful(bomb, "alias bomb at the top level");
+    expect_graceful(base + "  virtual_links: &v [{ id: 1, class: RC, from: a, to: b, size: 64 B, bag: 1 ms, route: *v }]\n",
+                    "self-referencing alias");
+}
+
+TEST(Robustness, EveryPrefixOfTheStarScenario) {
+    const std::string star = read_text(test::source_path("topologies/star.yaml"));
+    ASSERT_FALSE(star.empty());
+    for (std::size_t n = 0; n < star.size(); n += 7) expect_graceful(star.substr(0, n), "prefix " + std::to_string(n));
+}
+
+TEST(Robustness, RandomMutationsOfTheStarScenario) {
+    const std::string star = read_text(test::source_path("topologies/star.yaml"));
+    std::mt19937 rng(777);
+    const std::string alphabet = "[]{}:,-#&*!|>'\"\n\t 0123456789.usmB%x";
+    for (int round = 0; round < 1500; ++round) {
+        std::string text = star;
+        const int edits = 1 + static_cast<int>(rng() % 4);
+        for (int e = 0; e < edits; ++e) {
+            const std::size_t at = rng() % text.size();
+            switch (rng() % 3) {
+            case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
+            case 1: text.erase(at, 1 + rng() % 20); break;
+            default: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+            }
+            if (text.empty()) text = "x";
+        }
+        expect_graceful(text, "mutation round " + std::to_string(round));
+    }
+}
+
+TEST(Robustness, HugeNumbers) {
+    const std::string yaml = base + R"(  cluster_cycle: 9223372 s
+  virtual_links:
+    - { id: 99999999999999999999999, class: TT, from: a, to: b, size: 18446744073709551617 B, period: 9223372 s }
+    - { id: 2, class: TT, from: a, to: b, size: 64 B, period: 1 ps }
+  best_effort:
+    - { from: a, to: b, size: 64 B, load: 0.0001 % }
+)";
+    const auto r = load(yaml);
+    EXPECT_ERROR(r, loc(yaml, 15, "999") + ": network.virtual_links[0].id: '99999999999999999999999' is too large");
+    EXPECT_ERROR(r, loc(yaml, 15, "1844") + ": network.virtual_links[0].size: '18446744073709551617 B' is too large");
+    EXPECT_ERROR(r, loc(yaml, 16, "1 ps") + ": network.virtual_links[1].period: period 1 ps is shorter than one 64 B");
+    EXPECT_EQ(r.errors.size(), 3u) << all_errors(r);
+}
+
+TEST(Robustness, MissingFile) {
+    const auto r = load_scenario_file("/nonexistent/dir/none.yaml");
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].file, "/nonexistent/dir/none.yaml");
+    EXPECT_NE(r.errors[0].message.find("cannot open"), std::string::npos);
+}
+
+} // namespace
+} // namespace tte::cosim
