@@ -73,18 +73,22 @@ run_report simulation::run(std::ostream& log) {
     slice = std::max<ps_t>(std::min<ps_t>(slice, ps_per_s), ps_per_ms);
     ps_t t = 0;
     const std::uint64_t delta0 = sc_core::sc_delta_count();
+    constexpr double progress_after_s = 2.0;
+    bool shown_progress = false;
     while (t < duration && !stop_requested) {
         const ps_t step = std::min(slice, duration - t);
         sc_core::sc_start(to_sc(step));
         t += step;
-        if (options_.progress) {
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        // Only runs that take a while get a progress line; short ones stay quiet.
+        if (options_.progress && wall >= progress_after_s) {
+            shown_progress = true;
             log << "\r[" << std::setw(3) << static_cast<int>(100.0 * static_cast<double>(t) / static_cast<double>(duration))
                 << "%] " << seconds(t) << " of " << seconds(duration) << " simulated, " << std::fixed
-                << std::setprecision(1) << wall << " s wall" << std::flush;
+                << std::setprecision(1) << wall << " s wall   " << std::flush;
         }
     }
-    if (options_.progress) log << "\n";
+    if (shown_progress) log << "\n";
     r.simulated = t;
     r.interrupted = t < duration;
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
