@@ -47,9 +47,8 @@ void print_errors(const std::vector<cosim::diagnostic>& errors) {
     std::cerr << errors.size() << (errors.size() == 1 ? " error\n" : " errors\n");
 }
 
-int cmd_check(const std::vector<std::string>& args) {
-    po::options_description opts("Options of 'ttesim check FILE...'");
-    opts.add_options()("help,h", "show this help");
+// Parses a subcommand's options; every positional argument is collected as "file".
+po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& opts) {
     po::options_description hidden;
     hidden.add_options()("file", po::value<std::vector<std::string>>(), "scenario files");
     po::positional_options_description pos;
@@ -58,6 +57,14 @@ int cmd_check(const std::vector<std::string>& args) {
     all.add(opts).add(hidden);
     po::variables_map vm;
     po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+    return vm;
+}
+
+int cmd_check(const std::vector<std::string>& args) {
+    po::options_description opts("Options of 'ttesim check FILE...'");
+    opts.add_options()("help,h", "show this help");
+    const po::variables_map vm = parse_command(args, opts);
     if (vm.count("help")) {
         std::cout << "Usage: ttesim check FILE...\n\nValidates scenario files: every problem is printed as\n"
                      "file:line:column: key.path: message. Exit code 2 if any file has errors.\n\n"
@@ -95,15 +102,7 @@ int cmd_run(const std::vector<std::string>& args) {
         ("set", po::value<std::vector<std::string>>()->composing(),
          "override a scenario value: --set network.rate='1 Gbit/s' (repeatable)")
         ("quiet,q", "print nothing but errors");
-    po::options_description hidden;
-    hidden.add_options()("file", po::value<std::vector<std::string>>(), "scenario file");
-    po::positional_options_description pos;
-    pos.add("file", -1);
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parse_command(args, opts);
     if (vm.count("help")) {
         std::cout << "Usage: ttesim run FILE [options]\n\n"
                      "Simulates the scenario FILE and prints a summary: frames per traffic class, latency\n"
