@@ -145,7 +145,7 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     r->port = at;
     r->source = &f;
     r->is_transmit = is_transmit;
-    r->length = static_cast<std::uint32_t>(encode_frame(f, r->bytes.data()));
+    r->length = static_cast<std::uint32_t>(encode_frame_prefix(f, r->bytes.data(), snaplen_ ? snaplen_ : max_frame_bytes));
     heap_.push_back(r);
     std::push_heap(heap_.begin(), heap_.end(), later_than{});
 }

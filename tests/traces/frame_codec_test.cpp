@@ -183,3 +183,25 @@ TEST(frame_codec, foreign_and_short_frames) {
 
 } // namespace
 } // namespace tte
+
+namespace tte {
+namespace {
+
+TEST(frame_codec, prefix_encoding_equals_the_start_of_the_full_frame) {
+    frame_pool pool;
+    auto f = test::be_frame(pool, 7, 1518, 99);
+    f->data_len = 40;
+    for (std::uint8_t i = 0; i < 40; ++i) f->data[i] = static_cast<std::uint8_t>(0xa0 + i);
+    std::vector<std::uint8_t> full(max_frame_bytes), part(max_frame_bytes, 0xee);
+    ASSERT_EQ(encode_frame(*f, full.data()), 1518u);
+    for (std::size_t limit : {64u, 70u, 128u, 1517u, 1518u}) {
+        std::fill(part.begin(), part.end(), 0xee);
+        EXPECT_EQ(encode_frame_prefix(*f, part.data(), limit), 1518u);
+        const auto diff = std::mismatch(full.begin(), full.begin() + static_cast<long>(limit), part.begin());
+        EXPECT_EQ(diff.first - full.begin(), static_cast<long>(limit)) << "limit " << limit;
+        if (limit < 1514) EXPECT_EQ(part[limit], 0xee) << "filled padding past the limit " << limit;
+    }
+}
+
+} // namespace
+} // namespace tte

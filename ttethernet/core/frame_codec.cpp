@@ -1,5 +1,6 @@
 #include "ttethernet/core/frame_codec.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -36,9 +37,14 @@ std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) {
     return c ^ 0xffffffffu;
 }
 
-std::size_t encode_frame(const frame& f, std::uint8_t* out) {
+std::size_t encode_frame(const frame& f, std::uint8_t* out) { return encode_frame_prefix(f, out, max_frame_bytes); }
+
+std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit) {
     const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
-    std::memset(out, 0, n);
+    // Headers and payload header always fit in the 64-byte minimum; beyond that, write
+    // (and zero) only what the caller keeps — all of it once the FCS is wanted.
+    const std::size_t keep = limit > n - fcs_bytes ? n : std::max<std::size_t>(limit, min_frame_bytes);
+    std::memset(out, 0, keep);
     std::memcpy(out, f.dst.bytes.data(), 6);
     std::memcpy(out + 6, f.src.bytes.data(), 6);
     put16(out + 12, f.ethertype);
@@ -58,12 +64,14 @@ std::size_t encode_frame(const frame& f, std::uint8_t* out) {
         put16(p + 4, f.vl);
         put32(p + 6, f.seq);
         put64(p + 10, static_cast<std::uint64_t>(f.created));
-        const std::size_t room = n - eth_header_bytes - fcs_bytes - ttesim_header_bytes;
-        std::memcpy(p + ttesim_header_bytes, f.data.data(), f.data_len < room ? f.data_len : room);
+        const std::size_t room = keep - eth_header_bytes - ttesim_header_bytes - (keep == n ? fcs_bytes : 0);
+        std::memcpy(p + ttesim_header_bytes, f.data.data(), std::min<std::size_t>(f.data_len, room));
     }
-    const std::uint32_t fcs = crc32_ieee(out, n - fcs_bytes);
-    // The FCS goes out least significant byte first.
-    for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
+    if (keep == n) {
+        const std::uint32_t fcs = crc32_ieee(out, n - fcs_bytes);
+        // The FCS goes out least significant byte first.
+        for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
+    }
     return n;
 }
 

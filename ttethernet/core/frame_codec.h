@@ -20,6 +20,10 @@ constexpr std::uint32_t pcf_body_bytes = 28;
 
 // Writes frame.size bytes (>= 64) into out (capacity >= max_frame_bytes). Returns the count.
 std::size_t encode_frame(const frame& f, std::uint8_t* out);
+// The same frame, but only its first `limit` bytes need to be right (a pcap snap length):
+// padding beyond the limit is not filled, and the FCS is computed only when the limit reaches
+// into it. Returns the frame's full length; out needs max_frame_bytes of capacity.
+std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit);
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n);
 
