@@ -37,8 +37,8 @@ function(ttesim_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
-# ttethernet_core: frames, codec, observer hooks, schedule maths (no processes).
-ttesim_library(ttethernet_core DIRS ttethernet/core ttethernet/schedule DEPS PkgConfig::SYSTEMC)
+# ttethernet_core: frames, codec, observer hooks, schedule maths, sync roles (no processes).
+ttesim_library(ttethernet_core DIRS ttethernet/core ttethernet/schedule ttethernet/sync DEPS PkgConfig::SYSTEMC)
 ttesim_library(ttethernet DIRS ttethernet/link ttethernet/port ttethernet/device ttethernet/switch
                ttethernet/endsystem ttethernet/clock DEPS ttethernet_core)
 ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
