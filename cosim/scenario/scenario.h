@@ -11,6 +11,7 @@
 #include "ttethernet/core/frame.h"
 #include "ttethernet/core/mac.h"
 #include "ttethernet/core/time.h"
+#include "ttethernet/sync/sync_types.h"
 
 namespace tte::cosim {
 
@@ -34,6 +35,46 @@ struct device_config {
     be_forwarding forwarding = be_forwarding::learning;   // switches
     std::uint32_t be_queue_frames = 0;    // BE queue capacity per port, frames (default network.be_queue)
     std::uint32_t rc_queue_frames = 0;    // RC buffer per VL per port (default network.rc_queue)
+    // Synchronisation role (`sync: SM | CM | SC`, default none). SM and SC are end systems,
+    // CM a switch. SM bit index = order of the SMs in the device list.
+    sync_role_kind sync = sync_role_kind::none;
+    std::uint32_t sm_bit = 0;             // filled by the loader for SMs
+    // Clock: a fixed drift (`drift: 40 ppm`, may exceed the bound: a faulty clock) instead of
+    // one drawn from network.clock.
+    std::optional<double> drift_ppm;
+    ps_t power_on = 0;                    // `power_on: 20 ms`: the device starts late
+    source_pos pos;
+};
+
+// network.clock: drifts drawn once per device from [-max,-min] U [min,max] ppm with the
+// scenario seed, optionally walking: every `walk_every` the drift moves by a uniform step in
+// [-walk_step, +walk_step] ppm, capped at +-walk_max (CoRE4INET's oscillator model).
+struct clock_config {
+    double min_ppm = 0, max_ppm = 0;      // both 0: perfect clocks
+    ps_t tick = 0;                        // local time granularity (0 = 1 ps)
+    ps_t walk_every = 0;                  // 0: constant drift
+    double walk_step_ppm = 0, walk_max_ppm = 0;
+};
+
+// network.sync: present = AS6802 synchronisation runs. Every sync_params field that is left
+// out is derived (derive_sync_params) from the others and the topology.
+struct sync_config {
+    bool enabled = false;
+    sync_params params;                   // as configured; 0 = derive
+    std::uint16_t pcf_ct_id = 0xfffe;     // CT-ID in the destination MAC of every PCF
+    // States in which end systems dispatch TT frames (as6802.md §10 leaves it open).
+    std::vector<sync_state> tt_dispatch_states{sync_state::sync, sync_state::stable};
+    source_pos pos;
+};
+
+// faults[]: scripted faults (issue "Robustness" extends the list).
+struct fault_config {
+    enum class kind { fail_silent, link_down };
+    kind what = kind::fail_silent;
+    ps_t at = 0;
+    ps_t until = 0;                       // link_down: link back up (0 = never)
+    std::string device;                   // fail_silent
+    std::string a, b;                     // link_down: the link's ends
     source_pos pos;
 };
 
@@ -108,6 +149,8 @@ struct network_config {
     std::vector<link_config> links;
     std::vector<virtual_link_config> virtual_links;
     std::vector<be_flow_config> best_effort;
+    clock_config clock;
+    sync_config sync;
 };
 
 struct scenario {
@@ -116,6 +159,7 @@ struct scenario {
     ps_t duration = 0;
     std::uint64_t seed = 1;
     network_config network;
+    std::vector<fault_config> faults;
     trace_config traces;
 
     const device_config* find_device(const std::string& n) const;

@@ -15,7 +15,8 @@ namespace tte {
 class local_clock {
   public:
     local_clock() = default;
-    explicit local_clock(std::int64_t drift_ppb) : drift_ppb_(drift_ppb) {}
+    // `tick` > 1 ps: local time advances in steps of one tick (a counter clocked at 1/tick).
+    explicit local_clock(std::int64_t drift_ppb, ps_t tick = 1) : drift_ppb_(drift_ppb), tick_(tick < 1 ? 1 : tick) {}
 
     // Local time at simulation time `sim` (>= the last correction).
     ps_t local_at(ps_t sim) const;
@@ -25,13 +26,19 @@ class local_clock {
 
     // Step the local time by `delta` at simulation time `sim` (state correction).
     void correct(ps_t sim, ps_t delta);
+    // From simulation time `sim` on, run with a new drift (no step).
+    void set_drift(ps_t sim, std::int64_t drift_ppb);
     std::int64_t drift_ppb() const { return drift_ppb_; }
+    ps_t tick() const { return tick_; }
 
   private:
     static constexpr std::int64_t billion = 1'000'000'000;
     ps_t base_sim_ = 0;
     ps_t base_local_ = 0;
     std::int64_t drift_ppb_ = 0;
+    ps_t tick_ = 1;
+    // The unquantised local time (ps) at `sim`.
+    ps_t raw_local_at(ps_t sim) const;
 };
 
 } // namespace tte
