@@ -5,7 +5,10 @@
 #include <map>
 #include <string>
 
+#include "cosim/elab/sync_monitor.h"
+#include "cosim/elab/sync_roles.h"
 #include "cosim/scenario/tt_plan.h"
+#include "ttethernet/core/random.h"
 #include "ttethernet/endsystem/end_system.h"
 #include "ttethernet/switch/tte_switch.h"
 
@@ -85,7 +88,9 @@ void plan_tt_traffic(const scenario& s, std::vector<device_plan>& plans) {
         for (const auto& v : s.network.virtual_links)
             if (v.id == vl.id) cfg = &v;
         const int source = s.device_index(cfg->from);
-        plans[static_cast<std::size_t>(source)].es.tt_send.push_back({vl.id, vl.period, cfg->offset, vl.size});
+        device_plan& src = plans[static_cast<std::size_t>(source)];
+        const auto first_port = static_cast<std::uint16_t>(src.port_to(s.device_index(cfg->routes.front()[1])));
+        src.es.tt_send.push_back({vl.id, first_port, vl.period, cfg->offset, vl.size});
         std::map<int, sw_tt_vl> switch_vls;
         for (const tt_hop_plan& hop : vl.hops) {
             const int u = s.device_index(hop.device);
@@ -124,8 +129,10 @@ void plan_rc_traffic(const scenario& s, std::vector<device_plan>& plans) {
         if (vl.cls != traffic_class::rc) continue;
         const int source = s.device_index(vl.from);
         const device_config& src = s.network.devices[static_cast<std::size_t>(source)];
-        plans[static_cast<std::size_t>(source)].es.rc_send.push_back(
-            {vl.id, vl.bag, vl.interval, vl.start, vl.size, vl.priority, src.rc_queue_frames});
+        device_plan& sp = plans[static_cast<std::size_t>(source)];
+        const auto first_port = static_cast<std::uint16_t>(sp.port_to(s.device_index(vl.routes.front()[1])));
+        sp.es.rc_send.push_back(
+            {vl.id, first_port, vl.bag, vl.interval, vl.start, vl.size, vl.priority, src.rc_queue_frames});
         std::map<int, sw_rc_vl> switch_vls;
         std::vector<std::pair<int, int>> seen;   // (u, v) hops already configured (multicast)
         for (const auto& route : vl.routes) {
@@ -157,9 +164,23 @@ void plan_be_traffic(const scenario& s, std::vector<device_plan>& plans) {
         const be_flow_config& f = s.network.best_effort[i];
         const int src = s.device_index(f.from);
         const device_config& dst = s.network.devices[static_cast<std::size_t>(s.device_index(f.to))];
+        // BE has no route: it leaves on the end system's first port (channel 1).
         plans[static_cast<std::size_t>(src)].es.be_flows.push_back(
-            {static_cast<std::uint16_t>(i), dst.mac, f.size, f.interval.min, f.interval.max, f.start});
+            {static_cast<std::uint16_t>(i), 0, dst.mac, f.size, f.interval.min, f.interval.max, f.start});
     }
+}
+
+// The drift of a device's oscillator in ppb: fixed (`drift:`), or drawn once from
+// [-max, -min] U [min, max] ppm with the scenario seed and the device's own stream.
+std::int64_t device_drift_ppb(const scenario& s, const device_config& d) {
+    if (d.drift_ppm) return static_cast<std::int64_t>(std::llround(*d.drift_ppm * 1000.0));
+    const clock_config& c = s.network.clock;
+    if (c.max_ppm <= 0) return 0;
+    random_stream rng(s.seed, "clock/" + d.name);
+    const auto lo = static_cast<std::int64_t>(std::llround(c.min_ppm * 1000.0));
+    const auto hi = static_cast<std::int64_t>(std::llround(c.max_ppm * 1000.0));
+    const std::int64_t magnitude = rng.uniform(lo, hi);
+    return (rng.next() & 1) ? magnitude : -magnitude;
 }
 
 } // namespace
@@ -167,8 +188,11 @@ void plan_be_traffic(const scenario& s, std::vector<device_plan>& plans) {
 network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_core::sc_module(name) {
     const auto& devs = s.network.devices;
     std::vector<device_plan> plans(devs.size());
+    const sync_config& sync = s.network.sync;
+    if (sync.enabled) sync_ = derive_scenario_sync_params(s);
     for (std::size_t i = 0; i < devs.size(); ++i) {
         plans[i].es.mac = devs[i].mac;
+        plans[i].es.tt_dispatch_states = sync.tt_dispatch_states;
         plans[i].es.ct = s.network.ct;
         plans[i].es.seed = s.seed;
         plans[i].sw.ct = s.network.ct;
@@ -188,6 +212,7 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
             pp.params.policy = to_model(d.policy);
             pp.params.timely_block_margin = d.timely_block_margin;
             pp.params.be_capacity = d.be_queue_frames;
+            pp.params.link_delay = l.propagation;
             plans[static_cast<std::size_t>(self)].ports.push_back(pp);
         }
     }
@@ -205,10 +230,28 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
             ports.push_back({module_name(p.peer), p.params});
             names_.devices[i].ports.push_back({p.peer, p.params.rate_bps});
         }
+        const local_clock clock(device_drift_ppb(s, devs[i]), s.network.clock.tick > 0 ? s.network.clock.tick : 1);
         if (devs[i].kind == device_kind::switch_device)
-            devices_.push_back(std::make_unique<tte_switch>(mname.c_str(), idx, pool_, local_clock(), ports, plans[i].sw));
+            devices_.push_back(std::make_unique<tte_switch>(mname.c_str(), idx, pool_, clock, ports, plans[i].sw));
         else
-            devices_.push_back(std::make_unique<end_system>(mname.c_str(), idx, pool_, local_clock(), ports, plans[i].es));
+            devices_.push_back(std::make_unique<end_system>(mname.c_str(), idx, pool_, clock, ports, plans[i].es));
+        tte_device& dev = *devices_.back();
+        dev.set_mac(devs[i].mac);
+        dev.set_power_on(devs[i].power_on);
+        const clock_config& c = s.network.clock;
+        if (c.walk_every > 0)
+            dev.set_drift_walk({c.walk_every, static_cast<std::int64_t>(std::llround(c.walk_step_ppm * 1000.0)),
+                                static_cast<std::int64_t>(std::llround(c.walk_max_ppm * 1000.0))},
+                               s.seed);
+        if (sync.enabled && devs[i].sync != sync_role_kind::none) {
+            pcf_config pcf;
+            pcf.ct = s.network.ct;
+            pcf.ct_id = sync.pcf_ct_id;
+            pcf.max_transmission_delay = sync_.max_transmission_delay;
+            pcf.sync_domain = sync_.sync_domain;
+            pcf.sync_priority = sync_.sync_priority;
+            dev.set_sync(sync_, pcf, role_factory_for(devs[i].sync, sync_.mode), devs[i].sm_bit);
+        }
         names_.devices[i].name = devs[i].name;
         names_.devices[i].is_switch = devs[i].kind == device_kind::switch_device;
     }
@@ -221,11 +264,34 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
                                                      link_params{l.rate_bps, l.propagation}));
         egress_port& pa = devices_[a]->port(next_port[a]++);
         egress_port& pb = devices_[b]->port(next_port[b]++);
+        link_ends_.push_back({pa.id(), pb.id()});
         pa.tx.bind(links_.back()->a_to_b.in);
         links_.back()->a_to_b.out.bind(pb.rx);
         pb.tx.bind(links_.back()->b_to_a.in);
         links_.back()->b_to_a.out.bind(pa.rx);
     }
+
+    std::vector<fault_injector::step> steps;
+    for (const fault_config& f : s.faults) {
+        if (f.what == fault_config::kind::fail_silent) {
+            steps.push_back({f.at, devices_[static_cast<std::size_t>(s.device_index(f.device))].get(), nullptr, false});
+            continue;
+        }
+        for (std::size_t k = 0; k < s.network.links.size(); ++k) {
+            const auto& l = s.network.links[k];
+            if ((l.a == f.a && l.b == f.b) || (l.a == f.b && l.b == f.a)) {
+                steps.push_back({f.at, nullptr, links_[k].get(), true});
+                if (f.until > 0) steps.push_back({f.until, nullptr, links_[k].get(), false});
+            }
+        }
+    }
+    if (!steps.empty()) faults_ = std::make_unique<fault_injector>("faults", std::move(steps));
+}
+
+std::vector<tte_device*> network_top::devices() const {
+    std::vector<tte_device*> out;
+    for (const auto& d : devices_) out.push_back(d.get());
+    return out;
 }
 
 network_top::~network_top() = default;
@@ -233,6 +299,10 @@ network_top::~network_top() = default;
 void network_top::attach(network_observer* o) {
     hub_.add(o);
     for (auto& d : devices_) d->set_observer(&hub_);
+    for (std::size_t k = 0; k < links_.size(); ++k) {
+        links_[k]->a_to_b.set_observer(&hub_, link_ends_[k].first);
+        links_[k]->b_to_a.set_observer(&hub_, link_ends_[k].second);
+    }
 }
 
 std::uint64_t network_top::activations() const {

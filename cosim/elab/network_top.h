@@ -30,13 +30,19 @@ class network_top : public sc_core::sc_module {
     // Longest frame wire time on the slowest link (pcap reorder horizon).
     ps_t longest_frame_time() const;
     const frame_pool& pool() const { return pool_; }
+    // The derived synchronisation parameters (valid when the scenario has network.sync).
+    const sync_params& sync() const { return sync_; }
+    std::vector<tte_device*> devices() const;
 
   private:
     frame_pool pool_;   // declared first: destroyed after every frame holder
     std::vector<std::unique_ptr<tte_device>> devices_;
     std::vector<std::unique_ptr<tte::link>> links_;
+    std::vector<std::pair<port_id, port_id>> link_ends_;   // sender port of a_to_b, of b_to_a
+    std::unique_ptr<sc_core::sc_module> faults_;
     observer_hub hub_;
     network_names names_;
+    sync_params sync_;
 };
 
 } // namespace tte::cosim

@@ -1,5 +1,7 @@
 #include "cosim/elab/simulation.h"
 
+#include "cosim/elab/sync_monitor.h"
+
 #include <csignal>
 #include <ctime>
 #include <chrono>
@@ -59,6 +61,16 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
             top_->attach(pcaps_.back().get());
         }
     }
+    if (s.network.sync.enabled) {
+        const bool file = !options_.out_dir.empty() && s.traces.sync;
+        sync_trace_ = std::make_unique<traces::sync_trace>(file ? options_.out_dir + "/sync.csv" : "", top_->names());
+        top_->attach(sync_trace_.get());
+        // Eight samples per integration cycle: clocks drift apart between corrections, and a
+        // single sample at a fixed phase could always fall just after one.
+        sync_monitor_ = std::make_unique<sync_monitor>("sync_monitor", top_->devices(), top_->sync().cluster_cycle(),
+                                                       std::max<ps_t>(top_->sync().int_cycle_duration / 8, 1),
+                                                       *sync_trace_);
+    }
 }
 
 simulation::~simulation() = default;
@@ -99,6 +111,7 @@ run_report simulation::run(std::ostream& log) {
         for (int c = 0; c < traffic_class_count; ++c) r.frame_hops += stats_->transmitted(static_cast<traffic_class>(c));
     for (auto& p : pcaps_) p->close();
     if (drops_) drops_->close();
+    if (sync_trace_) sync_trace_->close();
     write_reports(r);
     return r;
 }
@@ -119,6 +132,7 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
     }
     out << "\n";
     if (stats_) stats_->print_summary(out);
+    if (sync_trace_) sync_trace_->print_summary(out);
     if (!options_.out_dir.empty()) out << "outputs in " << options_.out_dir << "\n";
 }
 

@@ -13,6 +13,7 @@
 #include "traces/drop_log.h"
 #include "traces/latency_stats.h"
 #include "traces/pcap_writer.h"
+#include "traces/sync_trace.h"
 
 namespace tte::cosim {
 
@@ -42,6 +43,7 @@ class simulation {
 
     network_top& top() { return *top_; }
     const traces::latency_stats* stats() const { return stats_.get(); }
+    const traces::sync_trace* sync() const { return sync_trace_.get(); }
 
     // Async-signal-safe: asks a running simulation to stop at the end of its current slice.
     static void request_stop();
@@ -55,6 +57,8 @@ class simulation {
     std::unique_ptr<traces::latency_stats> stats_;
     std::vector<std::unique_ptr<traces::pcap_capture>> pcaps_;
     std::unique_ptr<traces::drop_log> drops_;
+    std::unique_ptr<traces::sync_trace> sync_trace_;
+    std::unique_ptr<sc_core::sc_module> sync_monitor_;
 };
 
 } // namespace tte::cosim

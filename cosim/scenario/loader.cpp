@@ -7,6 +7,7 @@
 #include "cosim/scenario/loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <limits>
 #include <numeric>
@@ -39,6 +40,10 @@ using detail::map_view;
 // such a schedule is almost certainly a mistake (e.g. a 1 us period in a 100 s cycle).
 constexpr std::uint64_t max_tt_transmissions = 10'000'000;
 constexpr ps_t default_cluster_cycle = 10 * ps_per_ms;
+// Ports of an end system: one, or several for dual/multi-channel SMs (one per CM).
+constexpr std::size_t max_end_system_links = 4;
+// The PCF membership vector has one bit per SM (as6802.md §3.8).
+constexpr std::uint32_t max_sync_masters = 32;
 
 std::string line_of(const located& at) { return "line " + std::to_string(at.key_pos.line); }
 
@@ -99,6 +104,14 @@ class scenario_reader {
     void read_be_flow(const located& at, const std::set<std::string>& explicit_names, std::set<std::string>& used);
     std::optional<interval_spec> read_interval(const located& at);
     void read_traces(const located& at);
+    void read_clock(const located& at);
+    void read_clock_walk(const located& at);
+    void read_sync(const located& at);
+    void read_sync_thresholds(const located& at, sync_thresholds& t, std::uint32_t sms);
+    void read_tt_dispatch(const located& at, sync_config& c);
+    void check_sync_roles();
+    void read_faults(const located& at);
+    void read_fault(const located& at);
 
     // Cross-section checks.
     bool derive_routes(virtual_link_config& vl, vl_source& src);
@@ -127,6 +140,9 @@ class scenario_reader {
     diagnostics& d_;
     scenario s_;
     std::optional<located> integration_cycle_, cluster_cycle_;   // where they are, if given
+    bool precision_bad_ = false;                       // network.precision given but unreadable
+    std::optional<located> sync_;                      // network.sync, if given
+    std::map<std::string, located> sync_role_at_;      // device name -> its `sync:` value, if given
     std::map<std::string, located> device_names_;      // name -> where it is defined
     std::map<std::string, located> mac_at_;            // device name -> its `mac:` value, if given
     std::map<std::uint16_t, std::size_t> ct_ids_;      // CT-ID -> virtual_links index
@@ -144,7 +160,7 @@ void scenario_reader::read(const YAML::Node& root) {
         d_.error(top, "the scenario is empty: expected a map with name, duration and network");
         return;
     }
-    const map_view m(d_, top, {"name", "duration", "seed", "network", "traces"}, "a map of scenario keys");
+    const map_view m(d_, top, {"name", "duration", "seed", "network", "traces", "faults"}, "a map of scenario keys");
     if (!m.valid()) return;
     if (auto v = m.require("name"); v)
         if (auto n = detail::read_name(d_, *v)) s_.name = *n;
@@ -153,6 +169,7 @@ void scenario_reader::read(const YAML::Node& root) {
     if (auto v = m.get("seed"))
         if (auto n = detail::read_integer(d_, *v, 0, std::numeric_limits<std::uint64_t>::max())) s_.seed = *n;
     if (auto v = m.require("network")) read_network(*v);
+    if (auto v = m.get("faults")) read_faults(*v);
     if (auto v = m.get("traces")) read_traces(*v);
 }
 
@@ -162,10 +179,12 @@ void scenario_reader::read_network(const located& at) {
     const map_view m(d_, at,
                      {"rate", "ct_marker", "ct_mask", "integration_cycle", "cluster_cycle", "precision",
                       "switch_latency", "policy", "timely_block_margin", "be_queue", "rc_queue", "devices", "links",
-                      "virtual_links", "best_effort"},
+                      "virtual_links", "best_effort", "clock", "sync"},
                      "a map of network keys");
     if (!m.valid()) return;
     read_network_settings(m);
+    if (auto v = m.get("clock")) read_clock(*v);
+    sync_ = m.get("sync");
     // Order matters: devices before links (ends), links before routes and BE flows.
     if (auto v = m.require("devices")) read_devices(*v);
     if (auto v = m.require("links")) read_links(*v);
@@ -173,6 +192,9 @@ void scenario_reader::read_network(const located& at) {
     if (auto v = m.get("virtual_links")) read_virtual_links(*v);
     resolve_cycles();
     check_tt_schedule();
+    // After the devices (roles), links (CM neighbours), VLs (CT-IDs) and cycles.
+    if (sync_) read_sync(*sync_);
+    check_sync_roles();
     if (auto v = m.get("best_effort")) read_best_effort(*v);
 }
 
@@ -190,8 +212,10 @@ void scenario_reader::read_network_settings(const map_view& m) {
         if (auto t = detail::read_positive_time(d_, *integration_cycle_)) n.integration_cycle = *t;
     if ((cluster_cycle_ = m.get("cluster_cycle")))
         if (auto t = detail::read_positive_time(d_, *cluster_cycle_)) n.cluster_cycle = *t;
-    if (auto v = m.get("precision"))
+    if (auto v = m.get("precision")) {
         if (auto t = detail::read_time(d_, *v)) n.precision = *t;
+        else precision_bad_ = true;
+    }
     if (auto v = m.get("switch_latency"))
         if (auto t = detail::read_time(d_, *v)) n.switch_latency = *t;
     if (auto v = m.get("policy"))
@@ -212,6 +236,18 @@ void scenario_reader::read_devices(const located& at) {
     if (items->empty()) d_.error(at, "a network needs at least one device");
     for (std::size_t i = 0; i < items->size(); ++i) read_device((*items)[i], i);
 
+    // SM bit index = position among the SMs in list order.
+    std::uint32_t sms = 0;
+    for (device_config& dv : s_.network.devices) {
+        if (dv.sync != sync_role_kind::sm) continue;
+        if (sms == max_sync_masters)
+            d_.error(sync_role_at_.at(dv.name), "more than " + std::to_string(max_sync_masters) + " SMs ('" + dv.name +
+                                                    "' is number " + std::to_string(max_sync_masters + 1) +
+                                                    "): the PCF membership vector has 32 bits");
+        if (sms < max_sync_masters) dv.sm_bit = sms;
+        ++sms;
+    }
+
     // MACs must be unique: frames are addressed (and BE switches learn) by MAC.
     std::map<mac_address, const device_config*> macs;
     for (const device_config& dv : s_.network.devices) {
@@ -225,9 +261,12 @@ void scenario_reader::read_devices(const located& at) {
 
 const std::vector<std::string> kind_names{"end_system", "switch"};
 const std::vector<std::string> forwarding_names{"learning", "static"};
+const std::vector<std::string> sync_role_names{"SM", "CM", "SC"};
 
 void scenario_reader::read_device(const located& at, std::size_t index) {
-    const map_view m(d_, at, {"name", "kind", "mac", "latency", "policy", "margin", "forwarding", "be_queue", "rc_queue"},
+    const map_view m(d_, at,
+                     {"name", "kind", "mac", "latency", "policy", "margin", "forwarding", "be_queue", "rc_queue", "sync",
+                      "drift", "power_on"},
                      "a device map, e.g. { name: node1, kind: end_system }");
     if (!m.valid()) return;
     const network_config& n = s_.network;
@@ -286,10 +325,32 @@ void scenario_reader::read_device(const located& at, std::size_t index) {
         if (auto x = detail::read_integer(d_, *v, 1, 0xffffffff)) dv.be_queue_frames = static_cast<std::uint32_t>(*x);
     if (auto v = m.get("rc_queue"))
         if (auto x = detail::read_integer(d_, *v, 1, 0xffffffff)) dv.rc_queue_frames = static_cast<std::uint32_t>(*x);
+    // Synchronisation role: SM and SC are end systems, CM a switch.
+    const std::optional<located> sync_at = m.get("sync");
+    if (sync_at)
+        if (auto r = detail::read_choice(d_, *sync_at, sync_role_names); r && kind_ok) {
+            const sync_role_kind role = *r == 0 ? sync_role_kind::sm : *r == 1 ? sync_role_kind::cm : sync_role_kind::sc;
+            if (role == sync_role_kind::cm && is_es)
+                d_.error(*sync_at, "sync role CM applies to switches only, '" + dv.name + "' is an end system");
+            else if (role != sync_role_kind::cm && is_switch)
+                d_.error(*sync_at, std::string("sync role ") + to_string(role) + " applies to end systems only, '" +
+                                       dv.name + "' is a switch");
+            else dv.sync = role;
+        }
+    if (auto v = m.get("drift"))
+        if (auto p = detail::read_ppm(d_, *v, true)) dv.drift_ppm = *p;
+    if (auto v = m.get("power_on"))
+        if (auto t = detail::read_time(d_, *v)) {
+            if (s_.duration > 0 && *t >= s_.duration)
+                d_.error(*v, "power_on " + format_time(*t) + " must be before the end of the simulation (duration " +
+                                 format_time(s_.duration) + ")");
+            else dv.power_on = *t;
+        }
     // A device with a bad name or kind is left out (references to it then read "unknown
     // device"); one with other bad fields stays, so that its links and VLs are still checked.
     if (name_ok && kind_ok) {
         device_names_.emplace(dv.name, *name_at);
+        if (sync_at) sync_role_at_.emplace(dv.name, *sync_at);
         s_.network.devices.push_back(std::move(dv));
     }
 }
@@ -377,24 +438,25 @@ void scenario_reader::read_link_ends(const located& at, link_config& l) {
     }
 }
 
-// One port per end system for now: exactly one link each.
+// An end system has one port per link: at least one, at most max_end_system_links (several
+// for SMs with one channel per CM).
 void scenario_reader::check_end_system_ports() {
     for (const device_config& dv : s_.network.devices) {
         if (dv.kind != device_kind::end_system) continue;
-        std::optional<std::size_t> first;
+        std::vector<std::size_t> links;
         for (std::size_t i = 0; i < s_.network.links.size(); ++i) {
             const link_config& l = s_.network.links[i];
             if (l.a != dv.name && l.b != dv.name) continue;
-            if (!first) {
-                first = i;
-                continue;
-            }
+            links.push_back(i);
+            if (links.size() <= max_end_system_links) continue;
             const std::string other = l.a == dv.name ? l.b : l.a;
-            d_.error(link_sources_[i].ends, "end system '" + dv.name + "' has more than one link (this one to '" + other +
-                                                "'; the first at " + line_of(link_sources_[*first].self) +
-                                                "): an end system has one port");
+            d_.error(link_sources_[i].ends, "end system '" + dv.name + "' has more than " +
+                                                std::to_string(max_end_system_links) + " links (this one to '" + other +
+                                                "'; the first at " + line_of(link_sources_[links.front()].self) +
+                                                "): an end system has at most " +
+                                                std::to_string(max_end_system_links) + " ports");
         }
-        if (!first) d_.error(device_names_.at(dv.name), "end system '" + dv.name + "' has no link");
+        if (links.empty()) d_.error(device_names_.at(dv.name), "end system '" + dv.name + "' has no link");
     }
 }
 
@@ -1001,11 +1063,12 @@ void scenario_reader::read_be_flow(const located& at, const std::set<std::string
             d_.error(*load, "load must be in (0, 100] %, got '" + load->node.Scalar() + "'");
             ok = false;
         } else if (from_ok && f.size > 0) {
-            // Share of the source link's capacity, preamble, SFD and IFG included: 100 % is
-            // back-to-back frames. Rounded to the nearest ps.
+            // Share of the capacity of the source's link to its first hop (an end system may
+            // have several), preamble, SFD and IFG included: 100 % is back-to-back frames.
+            // Rounded to the nearest ps.
             const link_config* l = nullptr;
-            for (const link_config& c : s_.network.links)
-                if (c.a == f.from || c.b == f.from) l = &c;
+            if (to_ok && f.from != f.to)
+                if (const auto path = shortest_path(f.from, f.to)) l = link_between((*path)[0], (*path)[1]);
             if (l) {
                 const ps_t slot = frame_slot_time(f.size, l->rate_bps);
                 const auto num = static_cast<unsigned __int128>(slot) * 1'000'000 + *ppm / 2;
@@ -1066,10 +1129,410 @@ std::optional<interval_spec> scenario_reader::read_interval(const located& at) {
     return spec;
 }
 
+// ---------------------------------------------------------------- clocks
+
+// network.clock: { min_ppm, max_ppm, tick, walk: { every, step, max } }. Absent: perfect clocks.
+void scenario_reader::read_clock(const located& at) {
+    const map_view m(d_, at, {"min_ppm", "max_ppm", "tick", "walk"},
+                     "a map of clock settings, e.g. { min_ppm: 5 ppm, max_ppm: 50 ppm }");
+    if (!m.valid()) return;
+    clock_config& c = s_.network.clock;
+    bool bounds_ok = true;
+    const auto min_at = m.get("min_ppm");
+    if (min_at) {
+        if (auto v = detail::read_ppm(d_, *min_at)) c.min_ppm = *v;
+        else bounds_ok = false;
+    }
+    if (auto v = m.get("max_ppm")) {
+        if (auto x = detail::read_ppm(d_, *v)) c.max_ppm = *x;
+        else bounds_ok = false;
+    }
+    if (bounds_ok && c.min_ppm > c.max_ppm)
+        d_.error(*min_at, "min_ppm " + format_ppm(c.min_ppm) + " is greater than max_ppm " + format_ppm(c.max_ppm) +
+                              (m.get("max_ppm") ? "" : " (max_ppm not given)"));
+    if (auto v = m.get("tick"))
+        if (auto t = detail::read_time(d_, *v)) c.tick = *t;
+    if (auto v = m.get("walk")) {
+        c.walk_max_ppm = c.max_ppm;
+        read_clock_walk(*v);
+    }
+}
+
+// walk: every `every` the drift moves by a uniform step in [-step, step], capped at +-max.
+void scenario_reader::read_clock_walk(const located& at) {
+    const map_view m(d_, at, {"every", "step", "max"},
+                     "a map { every: time, step: ppm, max: ppm }, e.g. { every: 5 ms, step: 50 ppm, max: 200 ppm }");
+    if (!m.valid()) return;
+    clock_config& c = s_.network.clock;
+    if (auto v = m.require("every"))
+        if (auto t = detail::read_positive_time(d_, *v)) c.walk_every = *t;
+    if (auto v = m.require("step"))
+        if (auto x = detail::read_ppm(d_, *v)) c.walk_step_ppm = *x;
+    if (auto v = m.get("max"))
+        if (auto x = detail::read_ppm(d_, *v)) {
+            if (*x < c.max_ppm)
+                d_.error(*v, "the walk's max " + format_ppm(*x) + " is less than max_ppm " + format_ppm(c.max_ppm) +
+                                 ": drifts drawn up to max_ppm would be cut");
+            else c.walk_max_ppm = *x;
+        }
+}
+
+// ---------------------------------------------------------------- synchronisation
+
+// network.sync keys that are times, onto their sync_params fields. `positive`: 0 is not a
+// value (an absent key is 0 = derived, so an explicit 0 would be silently replaced).
+struct sync_time_key {
+    const char* key;
+    ps_t sync_params::*field;
+    bool positive;
+};
+const sync_time_key sync_time_keys[] = {
+    {"max_transmission_delay", &sync_params::max_transmission_delay, true},
+    {"observation_window", &sync_params::observation_window, true},
+    {"calculation_overhead", &sync_params::calculation_overhead, false},
+    {"cm_hardware_delay", &sync_params::cm_hardware_delay, false},
+    {"sm_listen_timeout", &sync_params::sm_listen_timeout, true},
+    {"cm_listen_timeout", &sync_params::cm_listen_timeout, true},
+    {"coldstart_timeout", &sync_params::sm_coldstart_timeout, true},
+    {"sm_restart_timeout", &sync_params::sm_restart_timeout, true},
+    {"sm_restart_timeout_sync", &sync_params::sm_restart_timeout_sync, true},
+    {"sm_restart_timeout_async", &sync_params::sm_restart_timeout_async, true},
+    {"cm_restart_timeout", &sync_params::cm_restart_timeout, true},
+    {"cs_offset", &sync_params::cs_offset, true},
+    {"ca_offset", &sync_params::ca_offset, true},
+    {"ca_round_trip", &sync_params::ca_round_trip, true},
+    {"ca_acceptance_window", &sync_params::ca_acceptance_window, true},
+    {"cm_ca_enabled_timeout", &sync_params::cm_ca_enabled_timeout, true},
+    {"cm_wait_4_in_timeout", &sync_params::cm_wait_4_in_timeout, true},
+    {"tick", &sync_params::tick, true},
+};
+
+// network.sync.thresholds keys = the sync_thresholds field names.
+struct threshold_key {
+    const char* key;
+    std::uint32_t sync_thresholds::*field;
+};
+const threshold_key threshold_keys[] = {
+    {"sm_integrate_to_sync", &sync_thresholds::sm_integrate_to_sync},
+    {"sm_integrate_to_wait", &sync_thresholds::sm_integrate_to_wait},
+    {"sm_unsync_to_sync", &sync_thresholds::sm_unsync_to_sync},
+    {"sm_unsync_to_tentative", &sync_thresholds::sm_unsync_to_tentative},
+    {"sm_tentative_to_sync", &sync_thresholds::sm_tentative_to_sync},
+    {"sm_tentative_sync_sync", &sync_thresholds::sm_tentative_sync_sync},
+    {"sm_tentative_sync_async", &sync_thresholds::sm_tentative_sync_async},
+    {"sm_sync_sync", &sync_thresholds::sm_sync_sync},
+    {"sm_sync_async", &sync_thresholds::sm_sync_async},
+    {"sm_stable_sync", &sync_thresholds::sm_stable_sync},
+    {"sm_stable_async", &sync_thresholds::sm_stable_async},
+    {"sm_wait_async", &sync_thresholds::sm_wait_async},
+    {"cm_integrate_to_sync", &sync_thresholds::cm_integrate_to_sync},
+    {"cm_integrate_to_wait", &sync_thresholds::cm_integrate_to_wait},
+    {"cm_unsync_to_sync", &sync_thresholds::cm_unsync_to_sync},
+    {"cm_unsync_to_tentative", &sync_thresholds::cm_unsync_to_tentative},
+    {"cm_wait_sync", &sync_thresholds::cm_wait_sync},
+    {"cm_tentative_to_sync", &sync_thresholds::cm_tentative_to_sync},
+    {"cm_tentative_sync_sync", &sync_thresholds::cm_tentative_sync_sync},
+    {"cm_tentative_sync_async", &sync_thresholds::cm_tentative_sync_async},
+    {"cm_sync_sync", &sync_thresholds::cm_sync_sync},
+    {"cm_sync_async", &sync_thresholds::cm_sync_async},
+    {"cm_stable_sync", &sync_thresholds::cm_stable_sync},
+    {"cm_stable_async", &sync_thresholds::cm_stable_async},
+    {"sc_integrate_to_sync", &sync_thresholds::sc_integrate_to_sync},
+    {"sc_sync_sync", &sync_thresholds::sc_sync_sync},
+    {"sc_sync_async", &sync_thresholds::sc_sync_async},
+    {"sc_stable_sync", &sync_thresholds::sc_stable_sync},
+    {"sc_stable_async", &sync_thresholds::sc_stable_async},
+};
+
+const sync_state all_sync_states[] = {
+    sync_state::init,       sync_state::integrate, sync_state::unsync,         sync_state::wait_4_cycle_start,
+    sync_state::ca_enabled, sync_state::wait_4_in, sync_state::tentative_sync, sync_state::sync,
+    sync_state::stable,     sync_state::flood,     sync_state::wait_4_cycle_start_cs,
+};
+
+bool equal_ignoring_case(const std::string& a, const char* b) {
+    const std::string bs(b);
+    return a.size() == bs.size() && std::equal(a.begin(), a.end(), bs.begin(), [](char x, char y) {
+               return std::toupper(static_cast<unsigned char>(x)) == std::toupper(static_cast<unsigned char>(y));
+           });
+}
+
+// Where the `id` value of a virtual link map is (for a CT-ID clash found later).
+located id_of(const located& vl) {
+    if (vl.node.IsMap())
+        for (const auto& kv : vl.node)
+            if (kv.first.IsScalar() && kv.first.Scalar() == "id") {
+                const source_pos p = detail::pos_of(kv.second);
+                return located{kv.second, detail::child_path(vl.path, "id"), p.line > 0 ? p : vl.pos,
+                               detail::pos_of(kv.first)};
+            }
+    return vl;
+}
+
+void scenario_reader::read_sync(const located& at) {
+    // In the order of topologies/README.md; every sync_time_keys entry is here.
+    const map_view m(d_, at,
+                     {"precision", "max_transmission_delay", "observation_window", "faulty_sms", "calculation_overhead",
+                      "cm_hardware_delay", "integrity", "five_input_rule", "sync_domain", "sync_priority",
+                      "num_stable_cycles", "num_unstable_cycles", "relative_clique_detection", "listen_timeout",
+                      "sm_listen_timeout", "cm_listen_timeout", "coldstart_timeout", "restart_timeout",
+                      "sm_restart_timeout", "sm_restart_timeout_sync", "sm_restart_timeout_async", "cm_restart_timeout",
+                      "cs_offset", "ca_offset", "ca_round_trip", "ca_acceptance_window", "cm_ca_enabled_timeout",
+                      "cm_wait_4_in_timeout", "tick", "thresholds", "pcf_ct_id", "tt_dispatch"},
+                     "a map of synchronisation settings (may be empty: {})");
+    if (!m.valid()) return;
+    const network_config& n = s_.network;
+    sync_config& c = s_.network.sync;
+    sync_params& p = c.params;
+    c.enabled = true;
+    c.pos = at.key_pos;
+    const located self{at.node, at.path, at.key_pos, at.key_pos};   // problems of the whole section: at its key
+
+    // Precision: its own, else the network's; synchronisation cannot work without one.
+    if (auto v = m.get("precision")) {
+        if (auto t = detail::read_positive_time(d_, *v)) p.precision = *t;
+    } else if (n.precision > 0) {
+        p.precision = n.precision;
+    } else if (!precision_bad_) {
+        d_.error(self, "synchronisation needs a precision > 0: set network.sync.precision or network.precision");
+    }
+
+    // Clock granularity for the "+1 tick" terms: the clock's tick unless given.
+    if (n.clock.tick > 0) p.tick = n.clock.tick;
+    // Generic timeouts first; the role-specific keys below override them.
+    if (auto v = m.get("listen_timeout"))
+        if (auto t = detail::read_positive_time(d_, *v)) p.sm_listen_timeout = p.cm_listen_timeout = *t;
+    if (auto v = m.get("restart_timeout"))
+        if (auto t = detail::read_positive_time(d_, *v))
+            p.sm_restart_timeout = p.sm_restart_timeout_sync = p.sm_restart_timeout_async = p.cm_restart_timeout = *t;
+    for (const sync_time_key& k : sync_time_keys)
+        if (auto v = m.get(k.key))
+            if (auto t = k.positive ? detail::read_positive_time(d_, *v) : detail::read_time(d_, *v)) p.*k.field = *t;
+
+    if (auto v = m.get("faulty_sms"))
+        if (auto x = detail::read_integer(d_, *v, 0, 2)) p.faulty_sms = static_cast<std::uint32_t>(*x);
+    if (auto v = m.get("integrity"))
+        if (auto x = detail::read_choice(d_, *v, {"standard", "high"}))
+            p.mode = *x == 0 ? integrity::standard : integrity::high;
+    if (auto v = m.get("five_input_rule"))
+        if (auto x = detail::read_choice(d_, *v, {"midpoint", "median"}))
+            p.rule5 = *x == 0 ? five_input_rule::midpoint_p2_p4 : five_input_rule::median_p3;
+    if (auto v = m.get("sync_domain"))
+        if (auto x = detail::read_integer(d_, *v, 0, 255)) p.sync_domain = static_cast<std::uint8_t>(*x);
+    if (auto v = m.get("sync_priority"))
+        if (auto x = detail::read_integer(d_, *v, 0, 255)) p.sync_priority = static_cast<std::uint8_t>(*x);
+    if (auto v = m.get("num_stable_cycles"))
+        if (auto x = detail::read_integer(d_, *v, 0, 0xffffffff)) p.num_stable_cycles = static_cast<std::uint32_t>(*x);
+    if (auto v = m.get("num_unstable_cycles"))
+        if (auto x = detail::read_integer(d_, *v, 0, 0xffffffff)) p.num_unstable_cycles = static_cast<std::uint32_t>(*x);
+    if (auto v = m.get("relative_clique_detection"))
+        if (auto b = detail::read_bool(d_, *v)) p.relative_clique_detection = *b;
+
+    // From the topology: the cycles and the number of SMs (= bits of a full membership).
+    p.int_cycle_duration = n.integration_cycle;
+    if (n.integration_cycle > 0 && n.cluster_cycle > 0 && n.cluster_cycle % n.integration_cycle == 0)
+        p.max_integration_cycles = static_cast<std::uint32_t>(
+            std::min<ps_t>(n.cluster_cycle / n.integration_cycle, std::numeric_limits<std::uint32_t>::max()));
+    std::uint32_t sms = 0, cms = 0;
+    for (const device_config& dv : n.devices) {
+        sms += dv.sync == sync_role_kind::sm;
+        cms += dv.sync == sync_role_kind::cm;
+    }
+    p.max_pcf_membership = std::min(sms, max_sync_masters);
+    if (sms == 0) d_.error(self, "synchronisation needs at least one SM (a device with sync: SM)");
+    if (cms == 0) d_.error(self, "synchronisation needs at least one CM (a switch with sync: CM)");
+    if (auto v = m.get("thresholds")) read_sync_thresholds(*v, p.thresholds, p.max_pcf_membership);
+
+    // The PCF CT-ID must not be taken by a virtual link.
+    const auto ct_at = m.get("pcf_ct_id");
+    bool ct_ok = true;
+    if (ct_at) {
+        if (auto x = detail::read_integer(d_, *ct_at, 0, 0xffff)) c.pcf_ct_id = static_cast<std::uint16_t>(*x);
+        else ct_ok = false;
+    }
+    if (const auto vl = ct_ids_.find(c.pcf_ct_id); ct_ok && vl != ct_ids_.end()) {
+        const std::string id = std::to_string(c.pcf_ct_id);
+        if (ct_at)
+            d_.error(*ct_at, "PCF CT-ID " + id + " is also the CT-ID of virtual link " + id + " (" +
+                                 line_of(vl_sources_[vl->second].self) + ")");
+        else
+            d_.error(id_of(vl_sources_[vl->second].self),
+                     "CT-ID " + id + " is the PCF CT-ID (network.sync.pcf_ct_id, default 0xfffe): choose another "
+                     "id or set pcf_ct_id");
+    }
+    if (auto v = m.get("tt_dispatch")) read_tt_dispatch(*v, c);
+}
+
+void scenario_reader::read_sync_thresholds(const located& at, sync_thresholds& t, std::uint32_t sms) {
+    std::vector<const char*> keys;
+    for (const threshold_key& k : threshold_keys) keys.push_back(k.key);
+    const map_view m(d_, at, keys, "a map of popcount thresholds, e.g. { sm_integrate_to_sync: 3 }");
+    if (!m.valid()) return;
+    for (const threshold_key& k : threshold_keys) {
+        const auto v = m.get(k.key);
+        if (!v) continue;
+        const auto x = detail::read_integer(d_, *v, 1, max_sync_masters);
+        if (!x) continue;
+        if (sms > 0 && *x > sms)
+            d_.error(*v, "threshold " + std::to_string(*x) + " is more than the " + std::to_string(sms) +
+                             " SMs: a membership can never reach it");
+        else t.*k.field = static_cast<std::uint32_t>(*x);
+    }
+}
+
+// tt_dispatch: [SYNC, STABLE]: state names as printed (to_string(sync_state)), any case.
+void scenario_reader::read_tt_dispatch(const located& at, sync_config& c) {
+    const auto items = detail::read_list(d_, at, "a list of sync states, e.g. [SYNC, STABLE]");
+    if (!items) return;
+    std::vector<sync_state> states;
+    bool ok = true;
+    for (const located& item : *items) {
+        const auto name = detail::read_name(d_, item);
+        if (!name) {
+            ok = false;
+            continue;
+        }
+        const auto* st = std::find_if(std::begin(all_sync_states), std::end(all_sync_states),
+                                      [&](sync_state x) { return equal_ignoring_case(*name, to_string(x)); });
+        if (st == std::end(all_sync_states)) {
+            std::string expected;
+            for (sync_state x : all_sync_states) expected += (expected.empty() ? "" : " | ") + std::string(to_string(x));
+            d_.error(item, "unknown sync state '" + *name + "' (expected " + expected + ")");
+            ok = false;
+        } else if (std::find(states.begin(), states.end(), *st) != states.end()) {
+            d_.error(item, std::string("state ") + to_string(*st) + " is listed twice");
+            ok = false;
+        } else {
+            states.push_back(*st);
+        }
+    }
+    if (ok) c.tt_dispatch_states = std::move(states);
+}
+
+// Roles need network.sync; SMs and SCs hang directly off a CM (for now).
+void scenario_reader::check_sync_roles() {
+    for (const device_config& dv : s_.network.devices) {
+        if (dv.sync == sync_role_kind::none) continue;
+        const located& at = sync_role_at_.at(dv.name);
+        if (!sync_) {
+            d_.error(at, std::string("sync role without network.sync: add a network.sync map (e.g. sync: {}) to run "
+                                     "AS6802 synchronisation, or remove 'sync: ") + to_string(dv.sync) + "'");
+            continue;
+        }
+        if (dv.sync == sync_role_kind::cm || !has_link(dv.name)) continue;   // no link: reported already
+        const auto ns = neighbours(dv.name);
+        const bool to_cm = std::any_of(ns.begin(), ns.end(), [&](const std::string& x) {
+            const device_config* o = device(x);
+            return o && o->sync == sync_role_kind::cm;
+        });
+        if (!to_cm)
+            d_.error(at, std::string(to_string(dv.sync)) + " '" + dv.name +
+                             "' is not linked to a CM: an SM or SC must be linked directly to a switch with sync: CM");
+    }
+}
+
+// ---------------------------------------------------------------- faults
+
+void scenario_reader::read_faults(const located& at) {
+    const auto items = detail::read_list(d_, at, "a list of faults");
+    if (!items) return;
+    for (const located& item : *items) read_fault(item);
+}
+
+// { at: 50 ms, device: sm3, fail: silent } or { at: 20 ms, until: 80 ms, link: [sm1, sw1], down: true }.
+void scenario_reader::read_fault(const located& at) {
+    const map_view m(d_, at, {"at", "until", "device", "fail", "link", "down"},
+                     "a fault map, e.g. { at: 50 ms, device: sm3, fail: silent } or "
+                     "{ at: 20 ms, until: 80 ms, link: [sm1, sw1], down: true }");
+    if (!m.valid()) return;
+    fault_config f;
+    f.pos = at.pos;
+    bool ok = true, at_ok = false;
+    const auto before_end = [&](const located& v, const char* key, ps_t t) {
+        if (s_.duration > 0 && t >= s_.duration) {
+            d_.error(v, std::string(key) + " " + format_time(t) + " must be before the end of the simulation (duration " +
+                            format_time(s_.duration) + ")");
+            return false;
+        }
+        return true;
+    };
+    if (auto v = m.require("at")) {
+        if (auto t = detail::read_time(d_, *v); t && before_end(*v, "at", *t)) {
+            f.at = *t;
+            at_ok = true;
+        } else ok = false;
+    } else ok = false;
+
+    const auto device_at = m.get("device");
+    const auto link_at = m.get("link");
+    if (device_at && link_at) {
+        d_.error(link_at->key_pos, link_at->path, "give either 'device' (fail: silent) or 'link' (down: true), not both");
+        return;
+    }
+    if (!device_at && !link_at) {
+        d_.error(at, "missing 'device' (e.g. device: sm3, fail: silent) or 'link' (e.g. link: [sm1, sw1], down: true)");
+        return;
+    }
+    // Keys of the other kind of fault are a mistake.
+    const auto foreign = [&](const std::vector<const char*>& keys, const char* kind) {
+        for (const char* key : keys)
+            if (auto v = m.get(key)) {
+                d_.error(v->key_pos, v->path, std::string("'") + key + "' applies to " + kind + " faults only");
+                ok = false;
+            }
+    };
+    if (device_at) {
+        f.what = fault_config::kind::fail_silent;
+        foreign({"until", "down"}, "link");
+        if (auto n = detail::read_name(d_, *device_at); n && known_device({*n, *device_at}, "")) f.device = *n;
+        else ok = false;
+        if (auto v = m.require("fail")) {
+            if (!detail::read_choice(d_, *v, {"silent"})) ok = false;
+        } else ok = false;
+    } else {
+        f.what = fault_config::kind::link_down;
+        foreign({"fail"}, "device");
+        if (auto ends = detail::read_list(d_, *link_at, "a link [a, b]"); !ends) {
+            ok = false;
+        } else if (ends->size() != 2) {
+            d_.error(*link_at, "a link has exactly two ends, got " + std::to_string(ends->size()));
+            ok = false;
+        } else {
+            std::vector<std::string> names;
+            for (const located& e : *ends)
+                if (auto n = detail::read_name(d_, e); n && known_device({*n, e}, "")) names.push_back(*n);
+            if (names.size() != 2) {
+                ok = false;
+            } else if (!link_between(names[0], names[1])) {
+                d_.error(*link_at, "no link between '" + names[0] + "' and '" + names[1] + "'");
+                ok = false;
+            } else {
+                f.a = names[0];
+                f.b = names[1];
+            }
+        }
+        if (auto v = m.require("down")) {
+            if (auto b = detail::read_bool(d_, *v); b && !*b) {
+                d_.error(*v, "'down: false' is no fault: a link fault takes the link down (from 'at' to 'until')");
+                ok = false;
+            } else if (!b) ok = false;
+        } else ok = false;
+        if (auto v = m.get("until")) {
+            if (auto t = detail::read_time(d_, *v); !t || !before_end(*v, "until", *t)) {
+                ok = false;
+            } else if (at_ok && *t <= f.at) {
+                d_.error(*v, "until " + format_time(*t) + " must be after at " + format_time(f.at));
+                ok = false;
+            } else f.until = *t;
+        }
+    }
+    if (ok) s_.faults.push_back(std::move(f));
+}
+
 // ---------------------------------------------------------------- traces
 
 void scenario_reader::read_traces(const located& at) {
-    const map_view m(d_, at, {"pcap", "snaplen", "stats"}, "a map of trace settings");
+    const map_view m(d_, at, {"pcap", "snaplen", "stats", "sync"}, "a map of trace settings");
     if (!m.valid()) return;
     auto pcap = m.get("pcap");
     // An empty list is a valid way to switch captures off (e.g. --set 'traces.pcap=[]').
@@ -1102,6 +1565,8 @@ void scenario_reader::read_traces(const located& at) {
     }
     if (auto v = m.get("stats"))
         if (auto b = detail::read_bool(d_, *v)) s_.traces.stats = *b;
+    if (auto v = m.get("sync"))
+        if (auto b = detail::read_bool(d_, *v)) s_.traces.sync = *b;
 }
 
 // ---------------------------------------------------------------- entry points

@@ -132,6 +132,7 @@ struct trace_config {
     std::vector<std::string> pcap;        // capture points: "device" or "device.peer" (one port)
     std::uint32_t snaplen = 0;            // bytes kept per pcap record; 0 = the whole frame
     bool stats = true;                    // per-VL latency statistics (CSV/JSON)
+    bool sync = true;                     // sync trace CSV (state changes, clock corrections), when sync runs
 };
 
 struct network_config {

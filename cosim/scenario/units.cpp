@@ -1,7 +1,10 @@
 #include "cosim/scenario/units.h"
 
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 
 namespace tte::cosim {
@@ -188,6 +191,28 @@ parse_result<std::uint64_t> parse_percent(std::string_view text) {
         parse_quantity(text, make_quantity("percentage", percent_units, "%", "is finer than 0.0001 %", int64_limit)));
 }
 
+parse_result<double> parse_ppm(std::string_view raw, bool allow_negative) {
+    using result = parse_result<double>;
+    const std::string_view text = trim(raw);
+    if (text.empty()) return result::failure("empty value: expected a drift with a unit (ppm)");
+    const auto d = split_decimal(text);
+    if (!d) return result::failure(quote(text) + " is not a number with a unit (ppm)");
+    if (d->unit.empty()) return result::failure("missing unit in " + quote(text) + " (expected ppm)");
+    if (d->unit != "ppm")
+        return result::failure("unknown unit " + quote(d->unit) + " in " + quote(text) + " (expected ppm)");
+    // The digits as one decimal number (from_chars is locale-independent and rounds to nearest).
+    const std::string number = std::string(d->int_digits.empty() ? "0" : d->int_digits) + "." +
+                               std::string(d->frac_digits.empty() ? "0" : d->frac_digits);
+    double magnitude = 0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), magnitude);
+    if (ec != std::errc() || end != number.data() + number.size() || !std::isfinite(magnitude) ||
+        magnitude >= 1e6)
+        return result::failure(quote(text) + " is too large (a drift must be less than 1000000 ppm)");
+    if (magnitude == 0) return result::success(0.0);
+    if (d->negative && !allow_negative) return result::failure("negative drift " + quote(text) + " is not allowed");
+    return result::success(d->negative ? -magnitude : magnitude);
+}
+
 parse_result<std::uint64_t> parse_integer(std::string_view raw) {
     using result = parse_result<std::uint64_t>;
     const std::string_view text = trim(raw);
@@ -228,6 +253,28 @@ std::string format_time(ps_t t) {
         return out + " " + u.name;
     }
     return out + std::to_string(mag) + " ps";
+}
+
+std::string format_ppm(double ppm) {
+    if (ppm == 0) return "0 ppm";
+    // The fewest decimals that read back as the same double ("12.5", not "1.25e+01"); values
+    // too small for 15 decimals fall back to exponent notation.
+    const auto reads_back = [ppm](const char* text) {
+        double back = 0;
+        const std::string_view s(text);
+        std::from_chars(s.data(), s.data() + s.size(), back);
+        return back == ppm;
+    };
+    char buf[64];
+    for (int decimals = 0; decimals <= 15; ++decimals) {
+        std::snprintf(buf, sizeof buf, "%.*f", decimals, ppm);
+        if (reads_back(buf)) return std::string(buf) + " ppm";
+    }
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, ppm);
+        if (reads_back(buf)) break;
+    }
+    return std::string(buf) + " ppm";
 }
 
 std::string format_time_us(ps_t t) {

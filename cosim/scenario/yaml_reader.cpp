@@ -85,7 +85,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     return row[b.size()];
 }
 
-std::string did_you_mean(const std::string& key, std::initializer_list<const char*> allowed) {
+std::string did_you_mean(const std::string& key, const std::vector<const char*>& allowed) {
     std::string best;
     std::size_t best_distance = key.size() <= 3 ? 1 : 2;   // beyond this a hint is noise
     for (const char* a : allowed) {
@@ -98,7 +98,7 @@ std::string did_you_mean(const std::string& key, std::initializer_list<const cha
     return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
 
-std::string allowed_list(std::initializer_list<const char*> allowed) {
+std::string allowed_list(const std::vector<const char*>& allowed) {
     std::string out;
     for (const char* a : allowed) out += (out.empty() ? "" : ", ") + std::string(a);
     return out;
@@ -114,6 +114,9 @@ located make_child(const YAML::Node& value, std::string path, const source_pos& 
 } // namespace
 
 map_view::map_view(diagnostics& d, const located& node, std::initializer_list<const char*> allowed, const char* what)
+    : map_view(d, node, std::vector<const char*>(allowed), what) {}
+
+map_view::map_view(diagnostics& d, const located& node, const std::vector<const char*>& allowed, const char* what)
     : d_(d), self_(node) {
     if (!node.node.IsMap()) {
         d.error(node, std::string("expected ") + what + ", got " + node_kind(node.node));
@@ -259,6 +262,12 @@ std::optional<std::uint64_t> read_percent(diagnostics& d, const located& at) {
     const auto s = read_scalar(d, at, "a percentage, e.g. '35 %'");
     if (!s) return std::nullopt;
     return report(d, at, parse_percent(*s));
+}
+
+std::optional<double> read_ppm(diagnostics& d, const located& at, bool allow_negative) {
+    const auto s = read_scalar(d, at, "a drift with a unit, e.g. '40 ppm'");
+    if (!s) return std::nullopt;
+    return report(d, at, parse_ppm(*s, allow_negative));
 }
 
 std::optional<std::uint64_t> read_integer(diagnostics& d, const located& at, std::uint64_t min, std::uint64_t max) {

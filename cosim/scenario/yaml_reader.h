@@ -66,6 +66,8 @@ class map_view {
   public:
     map_view(diagnostics& d, const located& node, std::initializer_list<const char*> allowed,
              const char* what = "a map");
+    // The same, with the allowed keys computed (e.g. from a table of fields).
+    map_view(diagnostics& d, const located& node, const std::vector<const char*>& allowed, const char* what = "a map");
 
     bool valid() const { return valid_; }
     const located& self() const { return self_; }
@@ -96,6 +98,7 @@ std::optional<std::uint64_t> read_size(diagnostics& d, const located& at);      
 std::optional<std::uint32_t> read_frame_size(diagnostics& d, const located& at); // 64..1518 B
 std::optional<ps_t> read_length(diagnostics& d, const located& at);              // -> propagation
 std::optional<std::uint64_t> read_percent(diagnostics& d, const located& at);    // ppm
+std::optional<double> read_ppm(diagnostics& d, const located& at, bool allow_negative = false);   // "40 ppm"
 std::optional<std::uint64_t> read_integer(diagnostics& d, const located& at, std::uint64_t min, std::uint64_t max);
 std::optional<bool> read_bool(diagnostics& d, const located& at);
 // Index into `names` of the (exact) value.

@@ -50,6 +50,10 @@ const char* to_string(drop_reason r) {
     case drop_reason::queue_full: return "queue_full";
     case drop_reason::no_route: return "no_route";
     case drop_reason::not_addressed: return "not_addressed";
+    case drop_reason::pcf_rejected: return "pcf_rejected";
+    case drop_reason::not_synchronised: return "not_synchronised";
+    case drop_reason::device_down: return "device_down";
+    case drop_reason::link_down: return "link_down";
     case drop_reason::count: break;
     }
     return "?";

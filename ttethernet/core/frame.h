@@ -53,6 +53,16 @@ struct frame {
     // --- simulation metadata (never on the wire) ---
     ps_t source_tx = -1;                    // first bit leaving the source end system
     std::uint16_t source_device = 0;
+    ps_t residence_start = 0;               // PCF: local time it entered the device holding it
+
+    // Copies every field but the pool bookkeeping (a relayed PCF is a new frame).
+    void assign_fields(const frame& o) {
+        frame_pool* owner = owner_;
+        const std::uint32_t refs = refs_;
+        *this = o;
+        owner_ = owner;
+        refs_ = refs;
+    }
 
   private:
     friend class frame_pool;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ttethernet/core/frame.h"
+#include "ttethernet/sync/sync_types.h"
 
 namespace tte {
 
@@ -18,6 +19,10 @@ enum class drop_reason : std::uint8_t {
     queue_full,         // egress queue at capacity
     no_route,           // BE destination unknown and nowhere to flood
     not_addressed,      // BE frame reached an end system it is not addressed to
+    pcf_rejected,       // PCF of a foreign sync domain/priority, or transparent clock > mtd
+    not_synchronised,   // TT frame not dispatched: the end system is not in a TT dispatch state
+    device_down,        // the device is powered off or failed silent
+    link_down,          // the link was cut while the frame was on it or being sent
     count
 };
 const char* to_string(drop_reason r);
@@ -40,6 +45,9 @@ class network_observer {
     virtual void on_drop(port_id at, const frame& f, drop_reason why, ps_t when) {}
     // Frame handed to the host of end system `device` (after any receive window).
     virtual void on_deliver(std::uint16_t device, const frame& f, ps_t when) {}
+    // Synchronisation: a role changed state; a device stepped its local clock by `delta`.
+    virtual void on_sync_state(std::uint16_t device, sync_state from, sync_state to, const char* reason, ps_t when) {}
+    virtual void on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) {}
 };
 
 // Fans every hook out to several observers.
@@ -52,6 +60,12 @@ class observer_hub final : public network_observer {
     void on_receive(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_receive(at, f, a, b); }
     void on_drop(port_id at, const frame& f, drop_reason r, ps_t t) override { for (auto* o : list_) o->on_drop(at, f, r, t); }
     void on_deliver(std::uint16_t d, const frame& f, ps_t t) override { for (auto* o : list_) o->on_deliver(d, f, t); }
+    void on_sync_state(std::uint16_t d, sync_state a, sync_state b, const char* why, ps_t t) override {
+        for (auto* o : list_) o->on_sync_state(d, a, b, why, t);
+    }
+    void on_clock_step(std::uint16_t d, ps_t delta, const char* why, ps_t t) override {
+        for (auto* o : list_) o->on_clock_step(d, delta, why, t);
+    }
 
   private:
     std::vector<network_observer*> list_;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "ttethernet/core/frame_codec.h"
+#include "ttethernet/sync/permanence.h"
+
 namespace tte {
 
 tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
@@ -15,11 +18,27 @@ tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_
     SC_METHOD(serve_actions);
     sensitive << action_due_;
     dont_initialize();
+    SC_METHOD(power_on);   // a late power-on (set_power_on) at its simulation instant
+    sensitive << power_event_;
+    dont_initialize();
 }
+
+tte_device::~tte_device() = default;
 
 void tte_device::set_observer(network_observer* o) {
     observer_ = o;
     for (auto& p : ports_) p->set_observer(o);
+}
+
+void tte_device::set_sync(const sync_params& p, const pcf_config& pcf, role_factory make_role, std::uint32_t sm_bit) {
+    sync_ = p;
+    pcf_ = pcf;
+    role_ = make_role(sync_, *this, sm_bit);
+}
+
+void tte_device::set_drift_walk(const drift_walk& w, std::uint64_t seed) {
+    walk_ = w;
+    walk_rng_ = std::make_unique<random_stream>(seed, std::string(name()) + "/drift");
 }
 
 std::uint64_t tte_device::activations() const {
@@ -28,8 +47,36 @@ std::uint64_t tte_device::activations() const {
     return n;
 }
 
+// --- power and faults --------------------------------------------------------------------
+
+void tte_device::start_of_simulation() {
+    if (power_on_at_ == 0) {
+        power_on();
+        return;
+    }
+    power_event_.notify(to_sc(power_on_at_));
+}
+
+void tte_device::power_on() {
+    if (powered_) return;
+    powered_ = true;
+    for (auto& p : ports_) p->restart();
+    if (walk_.every > 0) at_local(clock_.local_now() + walk_.every, {drift_step, 0, {}, 0});
+    on_powered_on();
+    if (role_) role_->power_on();
+}
+
+void tte_device::fail_silent() {
+    if (!powered_) return;
+    powered_ = false;
+    ++epoch_;   // every pending action belongs to the life that just ended
+    for (auto& p : ports_) p->shutdown();
+}
+
+// --- local-time actions ------------------------------------------------------------------
+
 void tte_device::at_local(ps_t local_time, action a) {
-    heap_.push_back({local_time, seq_++, std::move(a)});
+    heap_.push_back({local_time, seq_++, epoch_, std::move(a)});
     std::push_heap(heap_.begin(), heap_.end(), later{});
     if (armed_local_ < 0 || local_time < armed_local_) arm_actions();
 }
@@ -48,18 +95,103 @@ void tte_device::arm_actions() {
 
 void tte_device::serve_actions() {
     ++activations_;
-    const ps_t local_now = clock_.local_at(now_ps());
-    while (!heap_.empty() && heap_.front().local <= local_now) {
+    while (!heap_.empty() && heap_.front().local <= clock_.local_at(now_ps())) {
         std::pop_heap(heap_.begin(), heap_.end(), later{});
         entry e = std::move(heap_.back());
         heap_.pop_back();
-        on_action(e.local, e.act);
+        if (e.epoch != epoch_ || !powered_) continue;
+        if (e.act.kind >= first_base_kind) on_base_action(e.local, e.act);
+        else on_action(e.local, e.act);
     }
     arm_actions();
 }
 
+void tte_device::on_base_action(ps_t local_time, action& a) {
+    switch (a.kind) {
+    case sync_timer:
+        if (role_ && static_cast<std::uint64_t>(a.arg) == timer_generation_[a.index]) role_->on_timer(a.index);
+        break;
+    case pcf_permanent:
+        if (role_) role_->on_permanent({a.frame->pcf, local_time, static_cast<std::uint16_t>(a.index)});
+        break;
+    case drift_step: {
+        const std::int64_t step = walk_rng_->uniform(-walk_.step_ppb, walk_.step_ppb);
+        const std::int64_t drift = std::clamp(clock_.drift_ppb() + step, -walk_.max_ppb, walk_.max_ppb);
+        clock_.set_drift(now_ps(), drift);
+        at_local(local_time + walk_.every, {drift_step, 0, {}, 0});
+        arm_actions();   // the rate changed: the head's simulation time moved
+        break;
+    }
+    default: break;
+    }
+}
+
 void tte_device::drop(std::uint16_t port, const frame& f, drop_reason why) {
     if (observer_) observer_->on_drop({index_, port}, f, why, now_ps());
+}
+
+// --- PCFs ----------------------------------------------------------------------------------
+
+bool tte_device::take_pcf(std::uint16_t port, frame_ref& f, ps_t last_bit) {
+    if (f->ethertype != ethertype_pcf || !role_) return false;
+    const ps_t tc = tc_ps_from_units(f->pcf.transparent_clock);
+    if (f->pcf.sync_domain != pcf_.sync_domain || f->pcf.sync_priority != pcf_.sync_priority ||
+        tc > pcf_.max_transmission_delay) {
+        drop(port, *f, drop_reason::pcf_rejected);
+        return true;
+    }
+    const ps_t pit = permanence_pit(clock_.local_at(last_bit), tc, pcf_.max_transmission_delay);
+    at_local(pit, {pcf_permanent, port, std::move(f), 0});
+    return true;
+}
+
+void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit) {
+    for (std::uint16_t p = 0; p < ports_.size(); ++p) {
+        if (p == in_port) continue;
+        frame_ref copy = new_frame();
+        copy->assign_fields(f);
+        copy->residence_start = clock_.local_at(last_bit);
+        if (!ports_[p]->enqueue_pcf(copy)) drop(p, *copy, drop_reason::queue_full);
+    }
+}
+
+// --- sync_context --------------------------------------------------------------------------
+
+void tte_device::set_timer(std::uint32_t id, ps_t at) {
+    const std::uint64_t gen = ++timer_generation_[id];
+    at_local(at, {sync_timer, id, {}, static_cast<std::int64_t>(gen)});
+}
+
+void tte_device::cancel_timer(std::uint32_t id) { ++timer_generation_[id]; }
+
+void tte_device::dispatch_pcf(const pcf_fields& fields) {
+    const ps_t local = clock_.local_now();
+    for (std::uint16_t p = 0; p < ports_.size(); ++p) {
+        frame_ref f = new_frame();
+        f->dst = mac_address::critical(pcf_.ct.marker, pcf_.ct_id);
+        f->src = mac_;
+        f->ethertype = ethertype_pcf;
+        f->size = min_frame_bytes;
+        f->cls = traffic_class::pcf;
+        f->vl = pcf_.ct_id;
+        f->pcf = fields;
+        f->pcf.transparent_clock = 0;
+        f->created = now_ps();
+        f->source_device = index_;
+        f->residence_start = local;
+        if (!ports_[p]->enqueue_pcf(f)) drop(p, *f, drop_reason::queue_full);
+    }
+}
+
+void tte_device::step_clock(ps_t delta, const char* why) {
+    clock_.correct(now_ps(), delta);
+    if (observer_) observer_->on_clock_step(index_, delta, why, now_ps());
+    arm_actions();
+}
+
+void tte_device::state_changed(sync_state from, sync_state to, const char* reason) {
+    if (observer_) observer_->on_sync_state(index_, from, to, reason, now_ps());
+    on_sync_state(from, to);
 }
 
 } // namespace tte

@@ -1,7 +1,16 @@
 #pragma once
 // The common base of the TTEthernet controller (end system) and switch (paper §3.1.3):
-// ports, local clock, frame pool, observer, and the device's list of pending local-time
-// actions ("clock events", paper §3.1.2) served by a single SC_METHOD.
+// ports, local clock, frame pool, observer, the device's synchronisation role, and the
+// device's list of pending local-time actions ("clock events", paper §3.1.2) served by a
+// single SC_METHOD. When the clock is stepped or its drift changes, the head of that list is
+// re-armed at its new simulation time; an action whose local time a step has jumped over
+// fires at once.
+//
+// Synchronisation (as6802.md §3): the device hosts at most one role (SM, CM or SC) and is
+// its sync_context — timers in local time, PCF dispatch on every port, clock steps. Received
+// PCFs become permanent at receive_pit + max_transmission_delay - transparent_clock and are
+// then handed to the role (processPCF of paper Table 1).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -11,11 +20,28 @@
 
 #include "ttethernet/clock/local_clock.h"
 #include "ttethernet/core/observer.h"
+#include "ttethernet/core/random.h"
 #include "ttethernet/port/egress_port.h"
+#include "ttethernet/sync/sync_types.h"
 
 namespace tte {
 
-class tte_device : public sc_core::sc_module, public frame_receiver {
+// How a device's PCFs look and are judged (shared by all devices of a sync domain).
+struct pcf_config {
+    ct_filter ct;
+    std::uint16_t ct_id = 0xfffe;
+    ps_t max_transmission_delay = 0;
+    std::uint8_t sync_domain = 0, sync_priority = 0;
+};
+
+// A drifting oscillator: every `every` of local time the drift moves by a uniform step in
+// [-step, +step] ppb, capped at +-max (0 = constant drift).
+struct drift_walk {
+    ps_t every = 0;
+    std::int64_t step_ppb = 0, max_ppb = 0;
+};
+
+class tte_device : public sc_core::sc_module, public frame_receiver, private sync_context {
   public:
     SC_HAS_PROCESS(tte_device);
     // One port per entry, named after the device at the other end of its link.
@@ -27,36 +53,65 @@ class tte_device : public sc_core::sc_module, public frame_receiver {
     // here, inside the device, so that they are its children in the module hierarchy.
     tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                const std::vector<port_spec>& ports, bool end_system);
+    ~tte_device() override;
     std::size_t port_count() const { return ports_.size(); }
     egress_port& port(std::size_t i) { return *ports_[i]; }
     void set_observer(network_observer* o);
 
+    // --- elaboration ---
+    // The device's synchronisation role (built by the caller around this device's context).
+    using role_factory = std::unique_ptr<sync_role> (*)(const sync_params&, sync_context&, std::uint32_t sm_bit);
+    void set_sync(const sync_params& p, const pcf_config& pcf, role_factory make_role, std::uint32_t sm_bit);
+    void set_drift_walk(const drift_walk& w, std::uint64_t seed);
+    void set_power_on(ps_t sim_time) { power_on_at_ = sim_time; }
+    void set_mac(const mac_address& m) { mac_ = m; }
+
+    // --- faults and power (called at their simulation instants) ---
+    void power_on();
+    void fail_silent();
+    bool powered() const { return powered_; }
+
     std::uint16_t index() const { return index_; }
     const local_clock& clock() const { return clock_; }
+    const sync_role* role() const { return role_.get(); }
+    ps_t power_on_time() const { return power_on_at_; }
     // Process activations of this device and its ports (kernel cost accounting).
     std::uint64_t activations() const;
 
   protected:
-    // One pending action at a local time. `kind` and `index` are the derived class's.
+    // One pending action at a local time. Kinds below `first_base_kind` are the derived class's.
     struct action {
         std::uint32_t kind = 0;
         std::uint32_t index = 0;
         frame_ref frame;
         std::int64_t arg = 0;
     };
+    static constexpr std::uint32_t first_base_kind = 0x1000;
     void at_local(ps_t local_time, action a);
     virtual void on_action(ps_t local_time, action& a) = 0;
+    // Hooks for the derived device.
+    virtual void on_powered_on() {}
+    virtual void on_sync_state(sync_state from, sync_state to) {}
+
+    // A received PCF: handed to the role at its permanence pit (true), or not a PCF for the
+    // role (false: a switch without a role forwards it, an end system drops it).
+    bool take_pcf(std::uint16_t port, frame_ref& f, ps_t last_bit);
+    // Forward a PCF unchanged but for its transparent clock, on every port but `in_port`.
+    void relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit);
 
     void drop(std::uint16_t port, const frame& f, drop_reason why);
     frame_ref new_frame() { return pool_.acquire(); }
+    const mac_address& mac() const { return mac_; }
 
     local_clock clock_;
     network_observer* observer_ = nullptr;
 
   private:
+    enum base_kind : std::uint32_t { sync_timer = first_base_kind, pcf_permanent, drift_step };
     struct entry {
         ps_t local = 0;
         std::uint64_t seq = 0;
+        std::uint64_t epoch = 0;   // actions of an earlier life (before a failure) are void
         action act;
     };
     struct later {
@@ -66,16 +121,38 @@ class tte_device : public sc_core::sc_module, public frame_receiver {
     };
     void serve_actions();
     void arm_actions();
+    void on_base_action(ps_t local_time, action& a);
+    void start_of_simulation() override;
+
+    // sync_context
+    ps_t local_now() const override { return clock_.local_now(); }
+    void set_timer(std::uint32_t id, ps_t at) override;
+    void cancel_timer(std::uint32_t id) override;
+    void dispatch_pcf(const pcf_fields& f) override;
+    void step_clock(ps_t delta, const char* why) override;
+    void state_changed(sync_state from, sync_state to, const char* reason) override;
 
     std::uint16_t index_;
     bool end_system_;
     frame_pool& pool_;
+    mac_address mac_;
     std::vector<std::unique_ptr<egress_port>> ports_;
     std::vector<entry> heap_;
     std::uint64_t seq_ = 0;
+    std::uint64_t epoch_ = 0;
     sc_core::sc_event action_due_;
     ps_t armed_local_ = -1;
     std::uint64_t activations_ = 0;
+
+    bool powered_ = false;
+    ps_t power_on_at_ = 0;
+    sc_core::sc_event power_event_;
+    std::unique_ptr<sync_role> role_;
+    sync_params sync_;
+    pcf_config pcf_;
+    std::array<std::uint64_t, 32> timer_generation_{};
+    drift_walk walk_;
+    std::unique_ptr<random_stream> walk_rng_;
 };
 
 } // namespace tte

@@ -20,17 +20,41 @@ end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_
     for (const auto& r : p.rc_receive) rc_rx_.push_back({r});
     std::sort(tt_rx_.begin(), tt_rx_.end(), [](auto& a, auto& b) { return a.cfg.id < b.cfg.id; });
     std::sort(rc_rx_.begin(), rc_rx_.end(), [](auto& a, auto& b) { return a.cfg.id < b.cfg.id; });
+    for (const auto& rc : params_.rc_send) rc_queue_.push_back(port(rc.port).add_rc_queue(rc.bag, rc.priority, rc.capacity));
 }
 
-void end_system::start_of_simulation() {
-    egress_port& out = port(0);
-    for (const auto& rc : params_.rc_send) rc_queue_.push_back(out.add_rc_queue(rc.bag, rc.priority, rc.capacity));
-    for (std::uint32_t i = 0; i < params_.tt_send.size(); ++i)
-        at_local(params_.tt_send[i].offset, {tt_dispatch, i, {}, 0});
+bool end_system::tt_allowed(sync_state s) const {
+    if (!role()) return true;
+    const auto& ok = params_.tt_dispatch_states;
+    return std::find(ok.begin(), ok.end(), s) != ok.end();
+}
+
+void end_system::on_powered_on() {
+    const ps_t now = clock_.local_now();
+    if (tt_allowed(role() ? role()->state() : sync_state::init)) plan_tt();
     for (std::uint32_t i = 0; i < params_.rc_send.size(); ++i)
-        at_local(params_.rc_send[i].start, {rc_produce, i, {}, 0});
+        at_local(std::max(params_.rc_send[i].start, now), {rc_produce, i, {}, 0});
     for (std::uint32_t i = 0; i < params_.be_flows.size(); ++i)
-        at_local(params_.be_flows[i].start, {be_produce, i, {}, 0});
+        at_local(std::max(params_.be_flows[i].start, now), {be_produce, i, {}, 0});
+}
+
+void end_system::plan_tt() {
+    ++tt_epoch_;
+    const ps_t now = clock_.local_now();
+    for (std::uint32_t i = 0; i < params_.tt_send.size(); ++i) {
+        const es_tt_send& vl = params_.tt_send[i];
+        // The first t >= now with t = offset (mod period).
+        ps_t phase = (now - vl.offset) % vl.period;
+        if (phase < 0) phase += vl.period;
+        const ps_t next = phase == 0 ? now : now - phase + vl.period;
+        at_local(next, {tt_dispatch, i, {}, tt_epoch_});
+    }
+}
+
+void end_system::on_sync_state(sync_state from, sync_state to) {
+    const bool was = tt_allowed(from), is = tt_allowed(to);
+    if (is && !was) plan_tt();          // start the cyclic schedule on the new time base
+    else if (!is && was) ++tt_epoch_;   // stop it
 }
 
 frame_ref end_system::make_frame(traffic_class cls, std::uint16_t vl, std::uint32_t seq, std::uint32_t size) {
@@ -61,15 +85,18 @@ ps_t end_system::draw_gap(std::size_t flow) {
 void end_system::on_action(ps_t local_time, action& a) {
     switch (a.kind) {
     case tt_dispatch: {
+        if (a.arg != tt_epoch_) break;   // a plan that was stopped or replaced
         const es_tt_send& vl = params_.tt_send[a.index];
-        port(0).send_tt(make_frame(traffic_class::tt, vl.id, tt_seq_[a.index]++, vl.size));
-        at_local(local_time + vl.period, {tt_dispatch, a.index, {}, 0});
+        frame_ref f = make_frame(traffic_class::tt, vl.id, tt_seq_[a.index]++, vl.size);
+        if (role() && !tt_allowed(role()->state())) drop(vl.port, *f, drop_reason::not_synchronised);
+        else port(vl.port).send_tt(std::move(f));
+        at_local(local_time + vl.period, {tt_dispatch, a.index, {}, tt_epoch_});
         break;
     }
     case rc_produce: {
         const es_rc_send& vl = params_.rc_send[a.index];
         frame_ref f = make_frame(traffic_class::rc, vl.id, rc_seq_[a.index]++, vl.size);
-        if (!port(0).enqueue_rc(rc_queue_[a.index], f)) drop(0, *f, drop_reason::queue_full);
+        if (!port(vl.port).enqueue_rc(rc_queue_[a.index], f)) drop(vl.port, *f, drop_reason::queue_full);
         at_local(local_time + vl.interval, {rc_produce, a.index, {}, 0});
         break;
     }
@@ -77,7 +104,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         const es_be_flow& fl = params_.be_flows[a.index];
         frame_ref f = make_frame(traffic_class::be, fl.flow, be_seq_[a.index]++, fl.size);
         f->dst = fl.dst;
-        if (!port(0).enqueue_be(f)) drop(0, *f, drop_reason::queue_full);
+        if (!port(fl.port).enqueue_be(f)) drop(fl.port, *f, drop_reason::queue_full);
         at_local(local_time + draw_gap(a.index), {be_produce, a.index, {}, 0});
         break;
     }
@@ -85,6 +112,9 @@ void end_system::on_action(ps_t local_time, action& a) {
 }
 
 void end_system::receive(std::uint16_t port_index, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {
+    if (!powered()) return drop(port_index, *f, drop_reason::device_down);
+    if (take_pcf(port_index, f, last_bit)) return;
+    if (f->ethertype == ethertype_pcf) return drop(port_index, *f, drop_reason::pcf_rejected);   // no role here
     const ps_t local = clock_.local_at(last_bit);
     if (params_.ct.is_critical(f->dst)) {
         const std::uint16_t id = f->dst.ct_id_field();

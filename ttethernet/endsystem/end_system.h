@@ -1,5 +1,6 @@
 #pragma once
-// The TTEthernet controller of a node (an end system) with one port.
+// The TTEthernet controller of a node (an end system), with one port per channel (PCFs go
+// out on every port; each VL and flow leaves on the port of its route's first hop).
 //
 // Sending: TT VLs are dispatched at their offset in every period of the local clock
 // (execSched of paper Table 1); RC VLs are produced by the application every `interval`
@@ -20,12 +21,14 @@ namespace tte {
 
 struct es_tt_send {
     std::uint16_t id = 0;
+    std::uint16_t port = 0;   // the port of the route's first hop
     ps_t period = 0;
     ps_t offset = 0;
     std::uint32_t size = 0;
 };
 struct es_rc_send {
     std::uint16_t id = 0;
+    std::uint16_t port = 0;
     ps_t bag = 0;
     ps_t interval = 0;   // application production interval
     ps_t start = 0;
@@ -35,6 +38,7 @@ struct es_rc_send {
 };
 struct es_be_flow {
     std::uint16_t flow = 0;
+    std::uint16_t port = 0;
     mac_address dst;
     std::uint32_t size = 0;
     ps_t interval_min = 0, interval_max = 0;   // fixed when equal
@@ -59,6 +63,9 @@ struct end_system_params {
     std::vector<es_be_flow> be_flows;
     std::vector<es_tt_receive> tt_receive;
     std::vector<es_rc_receive> rc_receive;
+    // With a synchronisation role, TT frames are dispatched only in these states (as6802.md
+    // §10 leaves it open; default SYNC and STABLE). Without a role, always.
+    std::vector<sync_state> tt_dispatch_states{sync_state::sync, sync_state::stable};
 };
 
 class end_system : public tte_device {
@@ -70,13 +77,18 @@ class end_system : public tte_device {
 
   private:
     enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce };
-    void start_of_simulation() override;
+    void on_powered_on() override;
+    void on_sync_state(sync_state from, sync_state to) override;
     void on_action(ps_t local_time, action& a) override;
+    bool tt_allowed(sync_state s) const;
+    // (Re)start the TT schedule from the current local time: each VL at its next offset.
+    void plan_tt();
     frame_ref make_frame(traffic_class cls, std::uint16_t vl, std::uint32_t seq, std::uint32_t size);
     ps_t draw_gap(std::size_t flow);
 
     end_system_params params_;
     std::vector<std::uint32_t> tt_seq_, rc_seq_, be_seq_;
+    std::int64_t tt_epoch_ = 0;                  // TT dispatch actions of an older plan are void
     std::vector<int> rc_queue_;                  // port queue index per RC VL
     std::vector<random_stream> be_rng_;
     // Receive state, sorted by CT-ID for binary search.

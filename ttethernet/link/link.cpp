@@ -27,6 +27,10 @@ void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
         }
         return;
     }
+    if (down_) {
+        if (observer_) observer_->on_drop(sender_, *txn.frame, drop_reason::link_down, now_ps());
+        return;
+    }
     const ps_t arrival = txn.first_bit + frame_wire_time(txn.frame->size, params_.rate_bps) + params_.propagation;
     flight_.push_back({arrival, txn});
     if (flight_.size() == 1) arm_head();
@@ -45,6 +49,17 @@ void link_half::deliver() {
         out->b_transport(f.txn, zero);
     }
     arm_head();
+}
+
+void link_half::set_down(bool down) {
+    if (down && !down_) {
+        while (!flight_.empty()) {
+            in_flight f = flight_.pop_front();
+            if (observer_) observer_->on_drop(sender_, *f.txn.frame, drop_reason::link_down, now_ps());
+        }
+        head_arrives_.cancel();
+    }
+    down_ = down;
 }
 
 link::link(sc_core::sc_module_name name, const link_params& p)

@@ -7,6 +7,7 @@
 
 #include <systemc>
 
+#include "ttethernet/core/observer.h"
 #include "ttethernet/core/ring.h"
 #include "ttethernet/link/eth_protocol.h"
 
@@ -25,6 +26,15 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
 
     link_half(sc_core::sc_module_name name, const link_params& p);
     std::uint64_t activations() const { return activations_; }
+    // Drops are reported as seen by the transmitting port `sender`.
+    void set_observer(network_observer* o, port_id sender) {
+        observer_ = o;
+        sender_ = sender;
+    }
+    // A cut link (fault): frames on the wire are lost, and so is every frame sent while it
+    // is down; each is reported as a drop with reason link_down.
+    void set_down(bool down);
+    bool down() const { return down_; }
 
   private:
     struct in_flight {
@@ -36,6 +46,9 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     void arm_head();
 
     link_params params_;
+    network_observer* observer_ = nullptr;
+    port_id sender_;
+    bool down_ = false;
     ring<in_flight> flight_;
     sc_core::sc_event head_arrives_;
     std::uint64_t activations_ = 0;
@@ -46,6 +59,10 @@ class link : public sc_core::sc_module {
     link_half a_to_b;
     link_half b_to_a;
     link(sc_core::sc_module_name name, const link_params& p);
+    void set_down(bool down) {
+        a_to_b.set_down(down);
+        b_to_a.set_down(down);
+    }
 };
 
 } // namespace tte

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ttethernet/sync/permanence.h"
+
 namespace tte {
 
 const char* to_string(integration_policy p) {
@@ -25,11 +27,13 @@ egress_port::egress_port(sc_core::sc_module_name name, const port_params& p, por
 }
 
 void egress_port::send_tt(frame_ref f) {
+    if (down_) return;
     tt_q_.push_back(std::move(f));
     try_start();
 }
 
 bool egress_port::enqueue_pcf(frame_ref f) {
+    if (down_) return true;   // taken and gone: the device reports nothing while it is down
     if (pcf_q_.size() >= params_.pcf_capacity) return false;
     pcf_q_.push_back(std::move(f));
     try_start();
@@ -46,6 +50,7 @@ int egress_port::add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t cap
 }
 
 bool egress_port::enqueue_rc(int queue, frame_ref f) {
+    if (down_) return true;
     rc_queue& q = rc_[static_cast<std::size_t>(queue)];
     if (q.fifo.size() >= q.capacity) return false;
     q.fifo.push_back({arrivals_++, std::move(f)});
@@ -54,6 +59,7 @@ bool egress_port::enqueue_rc(int queue, frame_ref f) {
 }
 
 bool egress_port::enqueue_be(frame_ref f) {
+    if (down_) return true;
     if (be_q_.size() >= params_.be_capacity) return false;
     be_q_.push_back(std::move(f));
     try_start();
@@ -176,9 +182,39 @@ void egress_port::try_start() {
     if (wake != never) arm(wake);
 }
 
+template <typename Q>
+void egress_port::drop_all(Q& q) {
+    while (!q.empty()) {
+        frame_ref f = q.pop_front();
+        if (observer_) observer_->on_drop(id_, *f, drop_reason::device_down, now_ps());
+    }
+}
+
+void egress_port::shutdown() {
+    down_ = true;
+    drop_all(tt_q_);
+    drop_all(pcf_q_);
+    drop_all(be_q_);
+    for (auto& q : rc_)
+        while (!q.fifo.empty()) {
+            auto e = q.fifo.pop_front();
+            if (observer_) observer_->on_drop(id_, *e.second, drop_reason::device_down, now_ps());
+        }
+}
+
+void egress_port::stamp_transparent_clock(frame& f, ps_t now) const {
+    const ps_t residence = clock_.local_at(now) - f.residence_start;
+    const ps_t link = frame_wire_time(f.size, params_.rate_bps) + params_.link_delay;
+    f.pcf.transparent_clock = tc_add_ps(f.pcf.transparent_clock, residence + link);
+}
+
 void egress_port::start(frame_ref f, source from, int rc_index) {
     const ps_t now = now_ps();
     if (source_port_) f->source_tx = now;
+    if (f->cls == traffic_class::pcf) {
+        current_tc_before_ = f->pcf.transparent_clock;
+        stamp_transparent_clock(*f, now);
+    }
     const ps_t wire = frame_wire_time(f->size, params_.rate_bps);
     current_from_ = from;
     current_rc_ = rc_index;
@@ -205,7 +241,10 @@ void egress_port::preempt(ps_t now) {
     if (observer_) observer_->on_abort(id_, *current_, current_first_, now);
     // The aborted frame goes back to the head of its queue and is sent again whole.
     switch (current_from_) {
-    case source::pcf: pcf_q_.push_front(current_); break;
+    case source::pcf:
+        current_->pcf.transparent_clock = current_tc_before_;   // stamped again when resent
+        pcf_q_.push_front(current_);
+        break;
     case source::be: be_q_.push_front(current_); break;
     case source::rc: {
         rc_queue& q = rc_[static_cast<std::size_t>(current_rc_)];

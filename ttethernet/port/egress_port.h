@@ -40,6 +40,7 @@ struct port_params {
     ps_t timely_block_margin = 0;
     std::uint32_t be_capacity = 256;     // frames
     std::uint32_t pcf_capacity = 16;     // frames
+    ps_t link_delay = 0;                 // propagation of the outgoing link (PCF transparent clock)
     ps_t cluster_cycle = 0;              // 0: no TT on this port
     std::vector<tt_reservation> tt_slots;   // sorted, non-overlapping, within [0, cluster_cycle)
 };
@@ -71,6 +72,10 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     int add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t capacity);
     bool enqueue_rc(int queue, frame_ref f);
     bool enqueue_be(frame_ref f);
+    // The device failed or powered off: every queued frame is dropped (device_down) and the
+    // port takes no new ones until restart(). A frame already on the wire completes.
+    void shutdown();
+    void restart() { down_ = false; }
 
     const port_params& params() const { return params_; }
     port_id id() const { return id_; }
@@ -99,12 +104,17 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     ps_t free_until(ps_t now, ps_t& resume) const;
     // The link delivers a frame at its last bit.
     void b_transport(eth_transaction& txn, sc_core::sc_time& delay) override;
+    // A PCF leaving: add its residence time in this device and the static delay of the
+    // outgoing link (wire time + propagation) to its transparent clock (as6802.md §3.2).
+    void stamp_transparent_clock(frame& f, ps_t now) const;
+    template <typename Q> void drop_all(Q& q);
 
     port_params params_;
     port_id id_;
     frame_receiver& owner_;
     const local_clock& clock_;
     bool source_port_;
+    bool down_ = false;
     network_observer* observer_ = nullptr;
 
     ring<frame_ref> tt_q_;
@@ -119,6 +129,7 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     int current_rc_ = -1;
     ps_t current_first_ = 0;
     ps_t current_last_bit_ = 0;
+    std::uint64_t current_tc_before_ = 0;   // PCF transparent clock before this transmission
 
     sc_core::sc_event wake_;
     ps_t armed_at_ = never;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ttethernet/core/frame_codec.h"
 #include "ttethernet/schedule/tt_window.h"
 
 namespace tte {
@@ -14,20 +15,20 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
     tt_state_.resize(params_.tt.size());
     rc_state_.resize(params_.rc.size());
     for (const auto& [mac, port] : params_.static_table) learn(mac, port);
-    SC_METHOD(release_delayed);
-    sensitive << pipeline_head_;
-    dont_initialize();
-}
-
-void tte_switch::start_of_simulation() {
     for (std::size_t i = 0; i < params_.rc.size(); ++i) {
         const sw_rc_vl& vl = params_.rc[i];
         for (std::uint16_t p : vl.egress)
             rc_state_[i].queue.push_back(port(p).add_rc_queue(vl.egress_bag, vl.priority, vl.capacity));
     }
+    SC_METHOD(release_delayed);
+    sensitive << pipeline_head_;
+    dont_initialize();
 }
 
 void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {
+    if (!powered()) return drop(in_port, *f, drop_reason::device_down);
+    if (take_pcf(in_port, f, last_bit)) return;   // for this switch's CM role
+    if (f->ethertype == ethertype_pcf) return relay_pcf(in_port, *f, last_bit);   // no role: pass it on
     const ps_t local = clock_.local_at(last_bit);
     if (!params_.ct.is_critical(f->dst)) {
         if (params_.learning) learn(f->src, in_port);

@@ -50,7 +50,6 @@ class tte_switch : public tte_device {
 
   private:
     enum kind : std::uint32_t { tt_send };
-    void start_of_simulation() override;
     void on_action(ps_t local_time, action& a) override;
     void receive_tt(std::size_t vl, std::uint16_t port, frame_ref f, ps_t local);
     void receive_rc(std::size_t vl, std::uint16_t port, frame_ref f, ps_t local);

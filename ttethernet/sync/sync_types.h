@@ -46,26 +46,31 @@ enum class integrity : std::uint8_t { standard, high };
 // Compression of five inputs (as6802.md §3.4, §9): CoRE4INET (p2+p4)/2 or the median p3.
 enum class five_input_rule : std::uint8_t { midpoint_p2_p4, median_p3 };
 
-// Popcount thresholds (as6802.md §4.2–§4.5). Defaults are filled in by derive_sync_params().
+// Popcount thresholds (as6802.md §4.2–§4.5). Defaults are filled in by derive_sync_params()
+// (sync_params.h), N = max_pcf_membership, f = faulty_sms:
+//   [S] N - f (>= 1): entering or staying synchronised; f silent SMs are tolerated;
+//   [W] f + 1 (<= N - f): tentative/wait entry; at least one correct SM vouches;
+//   [A] f + 1 (<= N): asynchronous clique detection; f faulty SMs alone cannot trigger it.
+// The C4 examples set every threshold to N (configure them so to reproduce C4).
 struct sync_thresholds {
     // SM
-    std::uint32_t sm_integrate_to_sync = 0, sm_integrate_to_wait = 0;
-    std::uint32_t sm_unsync_to_sync = 0, sm_unsync_to_tentative = 0;
-    std::uint32_t sm_tentative_to_sync = 0, sm_tentative_sync_sync = 0, sm_tentative_sync_async = 0;
-    std::uint32_t sm_sync_sync = 0, sm_sync_async = 0;
-    std::uint32_t sm_stable_sync = 0, sm_stable_async = 0;
-    std::uint32_t sm_wait_async = 0;
+    std::uint32_t sm_integrate_to_sync = 0, sm_integrate_to_wait = 0;           // [S], [W]
+    std::uint32_t sm_unsync_to_sync = 0, sm_unsync_to_tentative = 0;            // [S], [W]
+    std::uint32_t sm_tentative_to_sync = 0, sm_tentative_sync_sync = 0, sm_tentative_sync_async = 0;   // [S], [W], [A]
+    std::uint32_t sm_sync_sync = 0, sm_sync_async = 0;                          // [S], [A]
+    std::uint32_t sm_stable_sync = 0, sm_stable_async = 0;                      // [S], [A]
+    std::uint32_t sm_wait_async = 0;                                            // [W]
     // CM
-    std::uint32_t cm_integrate_to_sync = 0, cm_integrate_to_wait = 0;
-    std::uint32_t cm_unsync_to_sync = 0, cm_unsync_to_tentative = 0;
-    std::uint32_t cm_wait_sync = 0;
-    std::uint32_t cm_tentative_to_sync = 0, cm_tentative_sync_sync = 0, cm_tentative_sync_async = 0;
-    std::uint32_t cm_sync_sync = 0, cm_sync_async = 0;
-    std::uint32_t cm_stable_sync = 0, cm_stable_async = 0;
+    std::uint32_t cm_integrate_to_sync = 0, cm_integrate_to_wait = 0;           // [S], [W]
+    std::uint32_t cm_unsync_to_sync = 0, cm_unsync_to_tentative = 0;            // [S], [W]
+    std::uint32_t cm_wait_sync = 0;                                             // [W]
+    std::uint32_t cm_tentative_to_sync = 0, cm_tentative_sync_sync = 0, cm_tentative_sync_async = 0;   // [S], [W], [A]
+    std::uint32_t cm_sync_sync = 0, cm_sync_async = 0;                          // [S], [A]
+    std::uint32_t cm_stable_sync = 0, cm_stable_async = 0;                      // [S], [A]
     // SC
-    std::uint32_t sc_integrate_to_sync = 0;
-    std::uint32_t sc_sync_sync = 0, sc_sync_async = 0;
-    std::uint32_t sc_stable_sync = 0, sc_stable_async = 0;
+    std::uint32_t sc_integrate_to_sync = 0;                                     // [S]
+    std::uint32_t sc_sync_sync = 0, sc_sync_async = 0;                          // [S], [A]
+    std::uint32_t sc_stable_sync = 0, sc_stable_async = 0;                      // [S], [A]
 };
 
 // Every parameter of one synchronisation domain. Times are local-clock picoseconds; pits
@@ -105,11 +110,16 @@ struct sync_params {
     ps_t smc_sync_eval_pit = 0;              // smc_scheduled_receive_pit + AW/2
     ps_t smc_clock_corr_pit = 0;             // smc_scheduled_receive_pit + clock_corr_delay
 
-    // --- timeouts ---
-    ps_t sm_listen_timeout = 0, sm_coldstart_timeout = 0;
-    ps_t sm_restart_timeout_sync = 0, sm_restart_timeout_async = 0, sm_restart_timeout = 0;
-    ps_t cs_offset = 0, ca_offset = 0, ca_round_trip = 0, ca_acceptance_window = 0;
-    ps_t cm_listen_timeout = 0, cm_restart_timeout = 0, cm_ca_enabled_timeout = 0, cm_wait_4_in_timeout = 0;
+    // --- timeouts (defaults: sync_params.h) ---
+    ps_t sm_listen_timeout = 0, sm_coldstart_timeout = 0;                             // int_cycle_duration
+    ps_t sm_restart_timeout_sync = 0, sm_restart_timeout_async = 0, sm_restart_timeout = 0;   // int_cycle_duration
+    ps_t cs_offset = 0;              // 2*mtd + cmd + 84 byte times (64-byte PCF + preamble + IFG)
+    ps_t ca_offset = 0;              // cm_ca_enabled_timeout (must be >= it)
+    ps_t ca_round_trip = 0;          // 2*mtd + cmd + cm_hardware_delay + P
+    ps_t ca_acceptance_window = 0;   // 2P
+    ps_t cm_listen_timeout = 0, cm_restart_timeout = 0;                               // int_cycle_duration
+    ps_t cm_ca_enabled_timeout = 0;  // num_channels*(2*mtd + cs_offset + cmd) + P
+    ps_t cm_wait_4_in_timeout = 0;   // 2*mtd + ca_offset + cmd + P
     ps_t tick = 80 * ps_per_ns;              // granularity for the "+1" terms
 
     sync_thresholds thresholds;

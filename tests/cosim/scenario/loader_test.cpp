@@ -259,6 +259,169 @@ TEST(DelayVsSize, SizeSweepByOverride) {
     }
 }
 
+
+// ------------------------------------------------------------------ synchronisation scenarios
+
+class SyncMedium : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        result_ = load_scenario_file(test::source_path("topologies/sync_medium.yaml"));
+        ASSERT_TRUE(result_.ok()) << all_errors(result_);
+    }
+    const scenario& s() const { return *result_.value; }
+    const sync_params& p() const { return s().network.sync.params; }
+    load_result result_;
+};
+
+constexpr ps_t tick = 80 * ns;
+
+TEST_F(SyncMedium, RolesAndMembershipBits) {
+    const auto& d = s().network.devices;
+    ASSERT_EQ(d.size(), 9u);
+    for (std::uint32_t i = 0; i < 6; ++i) {
+        EXPECT_EQ(d[i].name, "sm" + std::to_string(i + 1));
+        EXPECT_EQ(d[i].sync, sync_role_kind::sm);
+        EXPECT_EQ(d[i].sm_bit, i);
+    }
+    EXPECT_EQ(s().find_device("sc1")->sync, sync_role_kind::sc);
+    EXPECT_EQ(s().find_device("cm1")->sync, sync_role_kind::cm);
+    EXPECT_EQ(s().find_device("cm2")->sync, sync_role_kind::cm);
+    for (const auto& dv : d) {
+        EXPECT_FALSE(dv.drift_ppm) << dv.name;
+        EXPECT_EQ(dv.power_on, 0) << dv.name;
+    }
+}
+
+TEST_F(SyncMedium, DualChannelLinks) {
+    const auto& l = s().network.links;
+    ASSERT_EQ(l.size(), 14u);
+    for (const auto& link : l) {
+        EXPECT_EQ(link.propagation, 240 * ns);
+        EXPECT_EQ(link.rate_bps, 100'000'000u);
+    }
+    for (const char* es : {"sm1", "sm2", "sm3", "sm4", "sm5", "sm6", "sc1"}) {
+        int to_cm1 = 0, to_cm2 = 0;
+        for (const auto& link : l) {
+            to_cm1 += (link.a == es && link.b == "cm1");
+            to_cm2 += (link.a == es && link.b == "cm2");
+        }
+        EXPECT_EQ(to_cm1, 1) << es;
+        EXPECT_EQ(to_cm2, 1) << es;
+    }
+}
+
+TEST_F(SyncMedium, Clock) {
+    const clock_config& c = s().network.clock;
+    EXPECT_EQ(c.min_ppm, 5.0);
+    EXPECT_EQ(c.max_ppm, 50.0);
+    EXPECT_EQ(c.tick, tick);
+    EXPECT_EQ(c.walk_every, ps_per_ms);
+    EXPECT_EQ(c.walk_step_ppm, 1.0);
+    EXPECT_EQ(c.walk_max_ppm, 50.0);
+}
+
+TEST_F(SyncMedium, ConfiguredSyncParametersInTicks) {
+    const sync_config& c = s().network.sync;
+    EXPECT_TRUE(c.enabled);
+    EXPECT_GT(c.pos.line, 0);
+    EXPECT_EQ(p().precision, 80 * tick);   // from network.precision
+    EXPECT_EQ(p().max_transmission_delay, 609 * tick);
+    EXPECT_EQ(p().observation_window, 80 * tick);
+    EXPECT_EQ(p().faulty_sms, 0u);
+    EXPECT_EQ(p().calculation_overhead, 5 * tick);
+    EXPECT_EQ(p().cm_hardware_delay, 0);
+    EXPECT_EQ(p().mode, integrity::standard);
+    EXPECT_EQ(p().rule5, five_input_rule::midpoint_p2_p4);
+    EXPECT_EQ(p().sync_domain, 2);
+    EXPECT_EQ(p().sync_priority, 4);
+    EXPECT_EQ(p().num_stable_cycles, 3u);
+    EXPECT_EQ(p().num_unstable_cycles, 0u);
+    EXPECT_TRUE(p().relative_clique_detection);
+    EXPECT_EQ(p().sm_listen_timeout, 12500 * tick);
+    EXPECT_EQ(p().cm_listen_timeout, 12500 * tick);
+    EXPECT_EQ(p().sm_coldstart_timeout, 12500 * tick);
+    EXPECT_EQ(p().sm_restart_timeout, 12500 * tick);
+    EXPECT_EQ(p().sm_restart_timeout_sync, 12500 * tick);
+    EXPECT_EQ(p().sm_restart_timeout_async, 12500 * tick);
+    EXPECT_EQ(p().cm_restart_timeout, 12500 * tick);
+    EXPECT_EQ(p().cs_offset, 1548 * tick);
+    EXPECT_EQ(p().ca_offset, 3400 * tick);
+    EXPECT_EQ(p().cm_ca_enabled_timeout, 3092 * tick);
+    EXPECT_EQ(p().cm_wait_4_in_timeout, 4944 * tick);
+    EXPECT_EQ(p().tick, tick);
+    EXPECT_EQ(c.pcf_ct_id, 0xfffe);
+    EXPECT_EQ(c.tt_dispatch_states, (std::vector<sync_state>{sync_state::sync, sync_state::stable}));
+}
+
+TEST_F(SyncMedium, TopologyDerivedAndLeftToDerive) {
+    EXPECT_EQ(p().int_cycle_duration, 12500 * tick);
+    EXPECT_EQ(p().max_integration_cycles, 10u);
+    EXPECT_EQ(p().cluster_cycle(), s().network.cluster_cycle);
+    EXPECT_EQ(p().max_pcf_membership, 6u);
+    // Not in the file: 0, for derive_sync_params.
+    for (ps_t v : {p().dispatch_delay, p().compression_master_delay, p().acceptance_window, p().clock_corr_delay,
+                   p().sm_dispatch_pit, p().cm_scheduled_pit, p().cm_clock_corr_pit, p().cm_sync_eval_pit,
+                   p().smc_scheduled_receive_pit, p().smc_sync_eval_pit, p().smc_clock_corr_pit, p().ca_round_trip,
+                   p().ca_acceptance_window})
+        EXPECT_EQ(v, 0);
+}
+
+TEST_F(SyncMedium, EveryThresholdIsTheNumberOfSms) {
+    const sync_thresholds& t = p().thresholds;
+    for (std::uint32_t v :
+         {t.sm_integrate_to_sync, t.sm_integrate_to_wait, t.sm_unsync_to_sync, t.sm_unsync_to_tentative,
+          t.sm_tentative_to_sync, t.sm_tentative_sync_sync, t.sm_tentative_sync_async, t.sm_sync_sync, t.sm_sync_async,
+          t.sm_stable_sync, t.sm_stable_async, t.sm_wait_async, t.cm_integrate_to_sync, t.cm_integrate_to_wait,
+          t.cm_unsync_to_sync, t.cm_unsync_to_tentative, t.cm_wait_sync, t.cm_tentative_to_sync,
+          t.cm_tentative_sync_sync, t.cm_tentative_sync_async, t.cm_sync_sync, t.cm_sync_async, t.cm_stable_sync,
+          t.cm_stable_async, t.sc_integrate_to_sync, t.sc_sync_sync, t.sc_sync_async, t.sc_stable_sync,
+          t.sc_stable_async})
+        EXPECT_EQ(v, 6u);
+}
+
+TEST_F(SyncMedium, TimeTriggeredVlAndTraces) {
+    const auto& vl = vl_by_id(s(), 10);
+    EXPECT_EQ(vl.routes, (std::vector<std::vector<std::string>>{{"sm1", "cm1", "sc1"}}));
+    EXPECT_EQ(vl.period, ps_per_ms);
+    EXPECT_EQ(vl.offset, 500 * us);
+    const auto plan = plan_tt(s());
+    ASSERT_EQ(plan.size(), 1u);
+    EXPECT_TRUE(find_tt_conflicts(s(), plan).empty());
+    EXPECT_EQ(s().traces.pcap, (std::vector<std::string>{"cm1"}));
+    EXPECT_TRUE(s().traces.sync);
+    EXPECT_TRUE(s().faults.empty());
+    EXPECT_EQ(s().duration, 2 * ps_per_s);
+}
+
+TEST(SyncClique, PartitionFaultsAndCliqueThresholds) {
+    const auto r = load_scenario_file(test::source_path("topologies/sync_clique.yaml"));
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    ASSERT_EQ(s.faults.size(), 6u);
+    const std::vector<std::pair<std::string, std::string>> down{{"sm1", "cm2"}, {"sm2", "cm2"}, {"sm3", "cm2"},
+                                                                {"sm4", "cm2"}, {"sm5", "cm1"}, {"sm6", "cm1"}};
+    for (std::size_t i = 0; i < down.size(); ++i) {
+        const fault_config& f = s.faults[i];
+        EXPECT_EQ(f.what, fault_config::kind::link_down);
+        EXPECT_EQ(f.at, 0);
+        EXPECT_EQ(f.until, 30 * ps_per_ms);
+        EXPECT_EQ(std::make_pair(f.a, f.b), down[i]);
+        EXPECT_TRUE(f.device.empty());
+        EXPECT_GT(f.pos.line, 0);
+    }
+    const sync_thresholds& t = s.network.sync.params.thresholds;
+    // A clique of 2 runs on its own; only one of >= 3 is joined or counts as a clique.
+    EXPECT_EQ(t.sm_sync_sync, 2u);
+    EXPECT_EQ(t.sm_stable_sync, 2u);
+    EXPECT_EQ(t.sm_stable_async, 3u);
+    EXPECT_EQ(t.sm_integrate_to_sync, 3u);
+    EXPECT_EQ(t.cm_stable_async, 3u);
+    EXPECT_EQ(t.sc_integrate_to_sync, 3u);
+    EXPECT_EQ(s.network.sync.params.max_pcf_membership, 6u);
+    EXPECT_EQ(s.network.clock.walk_every, 0);   // no walk given
+    EXPECT_EQ(s.traces.pcap, (std::vector<std::string>{"cm1", "cm2"}));
+}
+
 // ------------------------------------------------------------------ defaults
 
 TEST(Defaults, FilledFromTheNetworkLevel) {
@@ -354,6 +517,263 @@ traces: { pcap: [sw.b, a], stats: false }
     EXPECT_EQ(s.network.links[1].propagation, 7'500 * ns);
     EXPECT_EQ(s.traces.pcap, (std::vector<std::string>{"sw.b", "a"}));
     EXPECT_FALSE(s.traces.stats);
+}
+
+TEST(Defaults, NoSynchronisationClocksOrFaults) {
+    const auto r = load(base);
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    EXPECT_FALSE(s.network.sync.enabled);
+    EXPECT_EQ(s.network.sync.pcf_ct_id, 0xfffe);
+    EXPECT_EQ(s.network.sync.params.max_pcf_membership, 0u);
+    const clock_config& c = s.network.clock;
+    EXPECT_EQ(c.min_ppm, 0.0);
+    EXPECT_EQ(c.max_ppm, 0.0);
+    EXPECT_EQ(c.tick, 0);
+    EXPECT_EQ(c.walk_every, 0);
+    EXPECT_EQ(c.walk_step_ppm, 0.0);
+    EXPECT_EQ(c.walk_max_ppm, 0.0);
+    for (const auto& d : s.network.devices) {
+        EXPECT_EQ(d.sync, sync_role_kind::none);
+        EXPECT_EQ(d.sm_bit, 0u);
+        EXPECT_FALSE(d.drift_ppm);
+        EXPECT_EQ(d.power_on, 0);
+    }
+    EXPECT_TRUE(s.faults.empty());
+    EXPECT_TRUE(s.traces.sync);
+}
+
+// a and b are SMs, c an SC, sw the CM.
+std::string sync_net(const std::string& sync, const std::string& network_extra = "") {
+    return R"(name: t
+duration: 1 s
+network:
+  integration_cycle: 1 ms
+  cluster_cycle: 4 ms
+  precision: 1 us
+)" + network_extra + sync + R"(  devices:
+    - { name: a, kind: end_system, sync: SM }
+    - { name: c, kind: end_system, sync: SC }
+    - { name: b, kind: end_system, sync: SM }
+    - { name: sw, kind: switch, sync: CM }
+  links:
+    - { ends: [a, sw], length: 1 m }
+    - { ends: [b, sw], length: 1 m }
+    - { ends: [c, sw], length: 1 m }
+)";
+}
+
+TEST(Defaults, EmptySyncMapTakesEveryDefault) {
+    const auto r = load(sync_net("  sync: {}\n"));
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const sync_config& c = r.value->network.sync;
+    const sync_params& p = c.params;
+    const sync_params plain;
+    EXPECT_TRUE(c.enabled);
+    EXPECT_EQ(c.pos.line, 7);
+    EXPECT_EQ(p.precision, us);   // network.precision
+    EXPECT_EQ(p.int_cycle_duration, ps_per_ms);
+    EXPECT_EQ(p.max_integration_cycles, 4u);
+    EXPECT_EQ(p.max_pcf_membership, 2u);
+    EXPECT_EQ(p.tick, 80 * ns);
+    EXPECT_EQ(p.sync_domain, plain.sync_domain);
+    EXPECT_EQ(p.sync_priority, plain.sync_priority);
+    EXPECT_EQ(p.num_stable_cycles, plain.num_stable_cycles);
+    EXPECT_EQ(p.num_unstable_cycles, plain.num_unstable_cycles);
+    EXPECT_EQ(p.relative_clique_detection, plain.relative_clique_detection);
+    EXPECT_EQ(p.mode, integrity::standard);
+    EXPECT_EQ(p.rule5, five_input_rule::midpoint_p2_p4);
+    EXPECT_EQ(p.faulty_sms, 0u);
+    for (ps_t v : {p.max_transmission_delay, p.observation_window, p.calculation_overhead, p.cm_hardware_delay,
+                   p.sm_listen_timeout, p.cm_listen_timeout, p.sm_coldstart_timeout, p.sm_restart_timeout,
+                   p.sm_restart_timeout_sync, p.sm_restart_timeout_async, p.cm_restart_timeout, p.cs_offset,
+                   p.ca_offset, p.ca_round_trip, p.ca_acceptance_window, p.cm_ca_enabled_timeout,
+                   p.cm_wait_4_in_timeout})
+        EXPECT_EQ(v, 0);
+    EXPECT_EQ(p.thresholds.sm_integrate_to_sync, 0u);
+    EXPECT_EQ(p.thresholds.sc_stable_async, 0u);
+    EXPECT_EQ(c.pcf_ct_id, 0xfffe);
+    EXPECT_EQ(c.tt_dispatch_states, (std::vector<sync_state>{sync_state::sync, sync_state::stable}));
+    // SM bits in list order, skipping the SC.
+    EXPECT_EQ(r.value->find_device("a")->sm_bit, 0u);
+    EXPECT_EQ(r.value->find_device("b")->sm_bit, 1u);
+    EXPECT_EQ(r.value->find_device("c")->sync, sync_role_kind::sc);
+}
+
+TEST(Defaults, SyncTickFollowsTheClockTick) {
+    const auto r = load(sync_net("  sync: {}\n", "  clock: { tick: 25 ns }\n"));
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->network.sync.params.tick, 25 * ns);
+    EXPECT_EQ(r.value->network.clock.tick, 25 * ns);
+    const auto given = load(sync_net("  sync: { tick: 40 ns }\n", "  clock: { tick: 25 ns }\n"));
+    ASSERT_TRUE(given.ok()) << all_errors(given);
+    EXPECT_EQ(given.value->network.sync.params.tick, 40 * ns);
+}
+
+TEST(Sync, EveryKeyReadsIntoItsField) {
+    const auto r = load(sync_net(R"(  sync:
+    precision: 2 us
+    max_transmission_delay: 20 us
+    observation_window: 3 us
+    faulty_sms: 2
+    calculation_overhead: 0 ns
+    cm_hardware_delay: 100 ns
+    integrity: high
+    five_input_rule: median
+    sync_domain: 0
+    sync_priority: 255
+    num_stable_cycles: 0
+    num_unstable_cycles: 7
+    relative_clique_detection: false
+    listen_timeout: 5 ms
+    cm_listen_timeout: 6 ms
+    coldstart_timeout: 7 ms
+    restart_timeout: 8 ms
+    sm_restart_timeout_async: 9 ms
+    cs_offset: 10 us
+    ca_offset: 11 us
+    ca_round_trip: 12 us
+    ca_acceptance_window: 13 us
+    cm_ca_enabled_timeout: 14 us
+    cm_wait_4_in_timeout: 15 us
+    tick: 10 ns
+    thresholds: { sm_integrate_to_sync: 2, cm_stable_async: 1, sc_sync_sync: 2 }
+    pcf_ct_id: 0x1234
+    tt_dispatch: [tentative_sync, Sync, STABLE]
+)"));
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const sync_config& c = r.value->network.sync;
+    const sync_params& p = c.params;
+    EXPECT_EQ(p.precision, 2 * us);   // its own, not the network's 1 us
+    EXPECT_EQ(r.value->network.precision, us);
+    EXPECT_EQ(p.max_transmission_delay, 20 * us);
+    EXPECT_EQ(p.observation_window, 3 * us);
+    EXPECT_EQ(p.faulty_sms, 2u);
+    EXPECT_EQ(p.max_observation_windows(), 3u);
+    EXPECT_EQ(p.calculation_overhead, 0);
+    EXPECT_EQ(p.cm_hardware_delay, 100 * ns);
+    EXPECT_EQ(p.mode, integrity::high);
+    EXPECT_EQ(p.rule5, five_input_rule::median_p3);
+    EXPECT_EQ(p.sync_domain, 0);
+    EXPECT_EQ(p.sync_priority, 255);
+    EXPECT_EQ(p.num_stable_cycles, 0u);
+    EXPECT_EQ(p.num_unstable_cycles, 7u);
+    EXPECT_FALSE(p.relative_clique_detection);
+    // listen_timeout sets both, cm_listen_timeout overrides the CM's.
+    EXPECT_EQ(p.sm_listen_timeout, 5 * ps_per_ms);
+    EXPECT_EQ(p.cm_listen_timeout, 6 * ps_per_ms);
+    EXPECT_EQ(p.sm_coldstart_timeout, 7 * ps_per_ms);
+    // restart_timeout sets every restart timeout, sm_restart_timeout_async overrides one.
+    EXPECT_EQ(p.sm_restart_timeout, 8 * ps_per_ms);
+    EXPECT_EQ(p.sm_restart_timeout_sync, 8 * ps_per_ms);
+    EXPECT_EQ(p.sm_restart_timeout_async, 9 * ps_per_ms);
+    EXPECT_EQ(p.cm_restart_timeout, 8 * ps_per_ms);
+    EXPECT_EQ(p.cs_offset, 10 * us);
+    EXPECT_EQ(p.ca_offset, 11 * us);
+    EXPECT_EQ(p.ca_round_trip, 12 * us);
+    EXPECT_EQ(p.ca_acceptance_window, 13 * us);
+    EXPECT_EQ(p.cm_ca_enabled_timeout, 14 * us);
+    EXPECT_EQ(p.cm_wait_4_in_timeout, 15 * us);
+    EXPECT_EQ(p.tick, 10 * ns);
+    EXPECT_EQ(p.thresholds.sm_integrate_to_sync, 2u);
+    EXPECT_EQ(p.thresholds.cm_stable_async, 1u);
+    EXPECT_EQ(p.thresholds.sc_sync_sync, 2u);
+    EXPECT_EQ(p.thresholds.sm_sync_sync, 0u);
+    EXPECT_EQ(c.pcf_ct_id, 0x1234);
+    EXPECT_EQ(c.tt_dispatch_states,
+              (std::vector<sync_state>{sync_state::tentative_sync, sync_state::sync, sync_state::stable}));
+}
+
+TEST(Sync, DriftPowerOnAndClockWalk) {
+    const auto r = load(R"(name: t
+duration: 100 ms
+network:
+  clock:
+    max_ppm: 200 ppm
+    walk: { every: 5 ms, step: 50 ppm }
+  devices:
+    - { name: a, kind: end_system, drift: -12.5 ppm, power_on: 20 ms }
+    - { name: b, kind: end_system, drift: 2000 ppm }
+    - { name: sw, kind: switch, drift: 0.000001 ppm, power_on: 99.999 ms }
+  links:
+    - { ends: [a, sw], length: 1 m }
+    - { ends: [b, sw], length: 1 m }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    EXPECT_EQ(*s.find_device("a")->drift_ppm, -12.5);
+    EXPECT_EQ(s.find_device("a")->power_on, 20 * ps_per_ms);
+    EXPECT_EQ(*s.find_device("b")->drift_ppm, 2000.0);   // beyond max_ppm: a faulty clock
+    EXPECT_EQ(*s.find_device("sw")->drift_ppm, 1e-6);
+    EXPECT_EQ(s.find_device("sw")->power_on, 99'999 * us);
+    EXPECT_EQ(s.network.clock.min_ppm, 0.0);
+    EXPECT_EQ(s.network.clock.max_ppm, 200.0);
+    EXPECT_EQ(s.network.clock.walk_every, 5 * ps_per_ms);
+    EXPECT_EQ(s.network.clock.walk_step_ppm, 50.0);
+    EXPECT_EQ(s.network.clock.walk_max_ppm, 200.0);   // default: max_ppm
+    EXPECT_FALSE(s.network.sync.enabled);   // drifts and clocks need no synchronisation
+}
+
+TEST(Sync, AnEndSystemMayHaveUpToFourLinks) {
+    std::string y = "name: t\nduration: 1 s\nnetwork:\n  devices:\n    - { name: a, kind: end_system }\n"
+                    "    - { name: b, kind: end_system }\n";
+    for (int i = 1; i <= 5; ++i) y += "    - { name: s" + std::to_string(i) + ", kind: switch }\n";
+    y += "  links:\n";
+    for (int i = 1; i <= 4; ++i) y += "    - { ends: [a, s" + std::to_string(i) + "], length: 1 m }\n";
+    y += "    - { ends: [b, s4], length: 1 m }\n";
+    const auto r = load(y);
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    // Routes are unchanged: the shortest path, whose first hop picks the source's port.
+    const std::string with_vl = y + "  virtual_links:\n    - { id: 1, class: TT, from: a, to: b, size: 64 B, period: 1 ms }\n";
+    const auto v = load(with_vl);
+    ASSERT_TRUE(v.ok()) << all_errors(v);
+    EXPECT_EQ(vl_by_id(*v.value, 1).routes, (std::vector<std::vector<std::string>>{{"a", "s4", "b"}}));
+    const std::string five = y + "    - { ends: [a, s5], length: 1 m }\n";
+    const auto e = load(five);
+    EXPECT_ERROR(e, loc(five, 18, "[a, s5]") + ": network.links[5].ends: end system 'a' has more than 4 links (this one "
+                                               "to 's5'; the first at line 13): an end system has at most 4 ports");
+    EXPECT_EQ(e.errors.size(), 1u) << all_errors(e);
+}
+
+TEST(Sync, LoadIsAShareOfTheFirstHopLink) {
+    // a has a 10 Mbit/s link to s1 and a 100 Mbit/s link to s2; b is behind s2.
+    const auto r = load(R"(name: t
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: s1, kind: switch }
+    - { name: s2, kind: switch }
+  links:
+    - { ends: [a, s1], length: 1 m, rate: 10 Mbit/s }
+    - { ends: [a, s2], length: 1 m }
+    - { ends: [b, s2], length: 1 m }
+  best_effort:
+    - { from: a, to: b, size: 64 B, load: 50 % }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->network.best_effort[0].interval.min, 2 * 84 * 80 * ns);   // 100 Mbit/s slots
+}
+
+TEST(Sync, ThirtyTwoSmsAtMost) {
+    const auto with_sms = [](int n) {
+        std::string y = "name: t\nduration: 1 s\nnetwork:\n  precision: 1 us\n  sync: {}\n  devices:\n"
+                        "    - { name: cm, kind: switch, sync: CM }\n";
+        for (int i = 0; i < n; ++i) y += "    - { name: sm" + std::to_string(i) + ", kind: end_system, sync: SM }\n";
+        y += "  links:\n";
+        for (int i = 0; i < n; ++i) y += "    - { ends: [sm" + std::to_string(i) + ", cm], length: 1 m }\n";
+        return y;
+    };
+    const auto ok = load(with_sms(32));
+    ASSERT_TRUE(ok.ok()) << all_errors(ok);
+    EXPECT_EQ(ok.value->find_device("sm31")->sm_bit, 31u);
+    EXPECT_EQ(ok.value->network.sync.params.max_pcf_membership, 32u);
+    const std::string y = with_sms(34);
+    const auto r = load(y);
+    EXPECT_ERROR(r, loc(y, 40, "SM }") + ": network.devices[33].sync: more than 32 SMs ('sm32' is number 33): the PCF "
+                                         "membership vector has 32 bits");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);   // said once, not for every SM beyond
 }
 
 TEST(Routes, ExplicitRoutesAreStoredInDestinationOrder) {
@@ -587,6 +1007,81 @@ TEST(Errors, EmptyValuesAreReportedAtTheirKey) {
     EXPECT_ERROR(r, "4:3: network.devices: expected a list of devices, got an empty value");
 }
 
+TEST(Errors, SyncSectionProblemsAreReportedOnceAtTheirKeys) {
+    // A VL on the default PCF CT-ID 0xfffe; an unreadable network.precision (no second error
+    // about a missing precision); sync: with no value.
+    std::string y = sync_net("  sync: {}\n") + "  virtual_links:\n    - { id: 0xfffe, class: RC, from: a, to: b, size: 64 B, bag: 1 ms }\n";
+    auto r = load(y);
+    EXPECT_ERROR(r, loc(y, 18, "0xfffe") + ": network.virtual_links[0].id: CT-ID 65534 is the PCF CT-ID "
+                                          "(network.sync.pcf_ct_id, default 0xfffe)");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+    load_options o;
+    o.overrides = {{"network.sync.pcf_ct_id", "0xfffd"}};
+    EXPECT_TRUE(load(y, o).ok());
+
+    y = sync_net("  sync: { precision: 0 us }\n");
+    r = load(y);
+    EXPECT_ERROR(r, loc(y, 7, "0 us") + ": network.sync.precision: must be greater than 0");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+
+    y = sync_net("  sync: {}\n");
+    y.replace(y.find("1 us"), 4, "1 furlong");
+    r = load(y);
+    EXPECT_ERROR(r, loc(y, 6, "1 furlong") + ": network.precision: unknown unit 'furlong'");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+
+    y = sync_net("  sync:\n");
+    r = load(y);
+    EXPECT_ERROR(r, loc(y, 7, "sync") + ": network.sync: expected a map of synchronisation settings (may be empty: {}), "
+                                        "got an empty value");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);   // the roles are not "without network.sync"
+}
+
+TEST(Errors, ClockWalkNeedsItsInterval) {
+    const std::string y = base + "  clock: { max_ppm: 10 ppm, walk: { step: 1 ppm } }\n";
+    const auto r = load(y);
+    EXPECT_ERROR(r, loc(y, 13, "{ step") + ": network.clock.walk.every: missing required key 'every'");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+}
+
+TEST(Errors, TracesSyncIsABoolean) {
+    const std::string y = base + "traces: { sync: on }\n";
+    const auto r = load(y);
+    EXPECT_ERROR(r, loc(y, 13, "on") + ": traces.sync: expected true or false, got 'on'");
+    EXPECT_EQ(r.errors.size(), 1u) << all_errors(r);
+    const auto off = load(base + "traces: { sync: false }\n");
+    ASSERT_TRUE(off.ok()) << all_errors(off);
+    EXPECT_FALSE(off.value->traces.sync);
+}
+
+TEST(Errors, FaultsAreCheckedAgainstTheNetworkAndTheDuration) {
+    const std::string y = base + R"(faults:
+  - { at: 0 s, device: sw, fail: silent }
+  - { at: 999 ms, link: [sw, c], down: true }
+  - { at: 1 s, device: a, fail: silent }
+  - { at: 10 ms, until: 5 ms, link: [a, b], down: true }
+)";
+    const auto r = load(y);
+    EXPECT_ERROR(r, loc(y, 16, "1 s") + ": faults[2].at: at 1 s must be before the end of the simulation (duration 1 s)");
+    EXPECT_ERROR(r, loc(y, 17, "[a, b]") + ": faults[3].link: no link between 'a' and 'b'");
+    // 'until' before 'at' is reported even though the link is bad too.
+    EXPECT_ERROR(r, loc(y, 17, "5 ms") + ": faults[3].until: until 5 ms must be after at 10 ms");
+    EXPECT_EQ(r.errors.size(), 3u) << all_errors(r);
+    const auto good = load(base + "faults:\n  - { at: 0 s, device: sw, fail: silent }\n"
+                                  "  - { at: 999 ms, link: [sw, c], down: true }\n");
+    ASSERT_TRUE(good.ok()) << all_errors(good);
+    const auto& f = good.value->faults;
+    ASSERT_EQ(f.size(), 2u);
+    EXPECT_EQ(f[0].what, fault_config::kind::fail_silent);
+    EXPECT_EQ(f[0].device, "sw");
+    EXPECT_EQ(f[0].at, 0);
+    EXPECT_EQ(f[1].what, fault_config::kind::link_down);
+    EXPECT_EQ(f[1].a, "sw");   // as written
+    EXPECT_EQ(f[1].b, "c");
+    EXPECT_EQ(f[1].at, 999 * ps_per_ms);
+    EXPECT_EQ(f[1].until, 0);   // never back up
+}
+
 TEST(Errors, ManyErrorsInOneFileAreAllReported) {
     const std::string y = R"(name: many
 duration: 0 s
@@ -684,7 +1179,9 @@ TEST(BrokenFilesList, CoversTheErrorKinds) {
     const auto files = broken_files();
     for (const char* f : {"yaml_syntax.yaml", "empty.yaml", "keys.yaml", "missing_keys.yaml", "wrong_types.yaml",
                           "units.yaml", "devices.yaml", "links.yaml", "virtual_links.yaml", "routes.yaml",
-                          "cycles.yaml", "tt_schedule.yaml", "tt_conflict.yaml", "best_effort.yaml", "traces.yaml"})
+                          "cycles.yaml", "tt_schedule.yaml", "tt_conflict.yaml", "best_effort.yaml", "traces.yaml",
+                          "sync_roles.yaml", "sync_without_section.yaml", "sync_missing_roles.yaml",
+                          "sync_params.yaml", "sync_clock.yaml", "faults.yaml"})
         EXPECT_NE(std::find(files.begin(), files.end(), f), files.end()) << f;
 }
 
@@ -807,6 +1304,46 @@ TEST_F(Overrides, OnAnEmptyDocument) {
     EXPECT_FALSE(r.ok());
     EXPECT_GE(r.errors.size(), 1u);
     EXPECT_EQ(r.errors[0].path, "--set duration");
+}
+
+TEST(SyncOverrides, NewScalarKeysCanBeSet) {
+    load_options o;
+    o.overrides = {{"network.sync.num_stable_cycles", "5"},
+                   {"network.sync.precision", "5 us"},          // a new key in network.sync
+                   {"network.sync.thresholds.sm_sync_sync", "4"},
+                   {"network.devices.sm2.drift", "-7.5 ppm"},    // a new key in a device
+                   {"network.devices.sc1.power_on", "20 ms"},
+                   {"network.clock.max_ppm", "40 ppm"},
+                   {"network.clock.walk.step", "2 ppm"},
+                   {"traces.sync", "false"}};
+    const auto r = load_scenario_file(test::source_path("topologies/sync_medium.yaml"), o);
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    EXPECT_EQ(s.network.sync.params.num_stable_cycles, 5u);
+    EXPECT_EQ(s.network.sync.params.precision, 5 * us);
+    EXPECT_EQ(s.network.precision, 6'400 * ns);
+    EXPECT_EQ(s.network.sync.params.thresholds.sm_sync_sync, 4u);
+    EXPECT_EQ(*s.find_device("sm2")->drift_ppm, -7.5);
+    EXPECT_EQ(s.find_device("sc1")->power_on, 20 * ps_per_ms);
+    EXPECT_EQ(s.network.clock.max_ppm, 40.0);
+    EXPECT_EQ(s.network.clock.walk_step_ppm, 2.0);
+    EXPECT_FALSE(s.traces.sync);
+}
+
+TEST(SyncOverrides, FaultsByIndexAndBadValuesAsTheOverride) {
+    load_options o;
+    o.overrides = {{"faults[0].until", "20 ms"}, {"faults.5.at", "1 ms"}};
+    const auto r = load_scenario_file(test::source_path("topologies/sync_clique.yaml"), o);
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    EXPECT_EQ(r.value->faults[0].until, 20 * ps_per_ms);
+    EXPECT_EQ(r.value->faults[5].at, ps_per_ms);
+    o.overrides = {{"network.sync.faulty_sms", "5"}, {"faults[1].until", "300 ms"}};
+    const auto bad = load_scenario_file(test::source_path("topologies/sync_clique.yaml"), o);
+    ASSERT_EQ(bad.errors.size(), 2u) << all_errors(bad);
+    EXPECT_EQ(bad.errors[0].path, "--set network.sync.faulty_sms");
+    EXPECT_EQ(bad.errors[0].message, "must be in 0..2, got '5'");
+    EXPECT_EQ(bad.errors[1].path, "--set faults[1].until");
+    EXPECT_EQ(bad.errors[1].message, "until 300 ms must be before the end of the simulation (duration 200 ms)");
 }
 
 // ------------------------------------------------------------------ robustness

@@ -1,6 +1,7 @@
 // Unit strings of scenario files: exact values (integer maths, no rounding) and every error.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -179,6 +180,51 @@ TEST(ParsePercent, Errors) {
     EXPECT_NE(error_of(parse_percent("35 pct")).find("unknown unit 'pct'"), std::string::npos);
     EXPECT_NE(error_of(parse_percent("0.00001 %")).find("finer than 0.0001 %"), std::string::npos);
     EXPECT_NE(error_of(parse_percent("-5 %")).find("negative"), std::string::npos);
+}
+
+// --- ppm (clock drift) --------------------------------------------------------
+
+TEST(ParsePpm, DecimalValuesAsTheNearestDouble) {
+    EXPECT_EQ(*parse_ppm("40 ppm"), 40.0);
+    EXPECT_EQ(*parse_ppm("50ppm"), 50.0);
+    EXPECT_EQ(*parse_ppm("0.1 ppm"), 0.1);            // the same double as the literal
+    EXPECT_EQ(*parse_ppm("12.5 ppm"), 12.5);
+    EXPECT_EQ(*parse_ppm(".5 ppm"), 0.5);
+    EXPECT_EQ(*parse_ppm("0.000001 ppm"), 1e-6);
+    EXPECT_EQ(*parse_ppm("999999.999 ppm"), 999999.999);
+    EXPECT_EQ(*parse_ppm("  7 ppm "), 7.0);
+    EXPECT_EQ(*parse_ppm("0 ppm"), 0.0);
+    EXPECT_EQ(*parse_ppm("+3 ppm"), 3.0);
+}
+
+TEST(ParsePpm, NegativeOnlyWhenAllowed) {
+    EXPECT_EQ(*parse_ppm("-40 ppm", true), -40.0);
+    EXPECT_EQ(*parse_ppm("-0.25 ppm", true), -0.25);
+    EXPECT_EQ(*parse_ppm("-0 ppm"), 0.0);             // no sign on zero, so not "negative"
+    EXPECT_FALSE(std::signbit(*parse_ppm("-0 ppm", true)));
+    EXPECT_NE(error_of(parse_ppm("-40 ppm")).find("negative drift '-40 ppm' is not allowed"), std::string::npos);
+}
+
+TEST(ParsePpm, Errors) {
+    EXPECT_NE(error_of(parse_ppm("40")).find("missing unit in '40' (expected ppm)"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm("40 ppb")).find("unknown unit 'ppb'"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm("40 %")).find("unknown unit '%'"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm("")).find("empty value"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm("ppm")).find("not a number"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm("1e3 ppm")).find("unknown unit 'e3 ppm'"), std::string::npos);
+    // A drift of 100 % or more would stop or reverse the clock.
+    EXPECT_NE(error_of(parse_ppm("1000000 ppm")).find("too large"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm("-1000000 ppm", true)).find("too large"), std::string::npos);
+    EXPECT_NE(error_of(parse_ppm(std::string(400, '9') + " ppm")).find("too large"), std::string::npos);
+}
+
+TEST(FormatPpm, ShortestExactDecimal) {
+    EXPECT_EQ(format_ppm(0), "0 ppm");
+    EXPECT_EQ(format_ppm(50), "50 ppm");
+    EXPECT_EQ(format_ppm(-12.5), "-12.5 ppm");
+    EXPECT_EQ(format_ppm(0.1), "0.1 ppm");
+    EXPECT_EQ(format_ppm(999999.999), "999999.999 ppm");
+    EXPECT_NE(format_ppm(1e-20).find("e-20 ppm"), std::string::npos);   // exponent only when 15 decimals do not do
 }
 
 // --- integers ---------------------------------------------------------------

@@ -3,8 +3,8 @@
 # Each "expect" line is the start of one diagnostic (after "<file>:"); there are no others.
 # expect: 20:1: nodes: unknown key 'nodes'; allowed: name, duration,
 # expect: 21:1: name: duplicate key 'name' (first at line 18)
-# expect: 23:3: network.clock: unknown key 'clock'; allowed: rate, ct_marker,
-# expect: 25:36: network.devices[0].sync: unknown key 'sync'; allowed: name, kind, mac,
+# expect: 23:3: network.clocks: unknown key 'clocks' (did you mean 'clock'?); allowed: rate,
+# expect: 25:36: network.devices[0].role: unknown key 'role'; allowed: name, kind, mac,
 # expect: 29:7: network.links[0]: missing 'length' (e.g. 20 m) or 'delay' (e.g.
 # expect: 29:24: network.links[0].lenght: unknown key 'lenght' (did you mean 'length'?);
 # expect: 32:7: network.virtual_links[0].period: missing required key 'period'
@@ -20,9 +20,9 @@ duration: 1 s
 nodes: {}
 name: again
 network:
-  clock: { min_ppm: 5 }
+  clocks: { min_ppm: 5 ppm }
   devices:
-    - { name: a, kind: end_system, sync: SM }
+    - { name: a, kind: end_system, role: SM }
     - { name: b, kind: end_system }
     - { name: sw, kind: switch }
   links:

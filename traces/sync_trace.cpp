@@ -1,0 +1,94 @@
+#include "traces/sync_trace.h"
+
+#include <cerrno>
+#include <cstring>
+#include <iomanip>
+#include <stdexcept>
+
+namespace tte::traces {
+namespace {
+
+bool counts_as_restart(sync_state from, sync_state to) {
+    const bool was_up = from == sync_state::sync || from == sync_state::stable || from == sync_state::tentative_sync;
+    return was_up && (to == sync_state::integrate || to == sync_state::unsync);
+}
+
+} // namespace
+
+sync_trace::sync_trace(const std::string& path, const network_names& names) : path_(path), names_(names) {
+    if (path.empty()) return;
+    file_ = std::fopen(path.c_str(), "w");
+    if (!file_) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
+    std::fputs("time_ps,device,event,from,to,value_ps,reason\n", file_);
+}
+
+sync_trace::~sync_trace() {
+    try {
+        close();
+    } catch (...) {
+        // Destructors must not throw; callers that care call close().
+    }
+}
+
+void sync_trace::row(ps_t when, const std::string& device, const char* event, const char* from, const char* to,
+                     long long value, const char* reason) {
+    if (!file_) return;
+    std::fprintf(file_, "%lld,%s,%s,%s,%s,%lld,\"%s\"\n", static_cast<long long>(when), device.c_str(), event, from, to,
+                 value, reason);
+}
+
+void sync_trace::on_sync_state(std::uint16_t device, sync_state from, sync_state to, const char* reason, ps_t when) {
+    device_summary& d = devices_[device];
+    d.state = to;
+    ++d.transitions;
+    if (to == sync_state::stable && d.first_stable < 0) d.first_stable = when;
+    if (counts_as_restart(from, to)) ++d.restarts;
+    row(when, names_.devices[device].name, "state", to_string(from), to_string(to), 0, reason);
+}
+
+void sync_trace::on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) {
+    device_summary& d = devices_[device];
+    ++d.clock_steps;
+    if (is_synchronised(d.state) && std::llabs(delta) > d.largest_step_in_sync) d.largest_step_in_sync = std::llabs(delta);
+    row(when, names_.devices[device].name, "clock", "", "", delta, why);
+}
+
+void sync_trace::precision_sample(ps_t when, ps_t spread, std::size_t devices) {
+    ++samples_;
+    if (spread > worst_precision_) worst_precision_ = spread;
+    const std::string n = std::to_string(devices);
+    row(when, "*", "precision", "", n.c_str(), spread, "");
+}
+
+const sync_trace::device_summary* sync_trace::device(std::uint16_t d) const {
+    auto it = devices_.find(d);
+    return it == devices_.end() ? nullptr : &it->second;
+}
+
+void sync_trace::print_summary(std::ostream& out) const {
+    if (devices_.empty()) return;
+    out << "Synchronisation (state now, first STABLE, restarts, largest correction in SYNC/STABLE):\n";
+    for (const auto& [idx, d] : devices_) {
+        out << "  " << std::left << std::setw(12) << names_.devices[idx].name << std::right << std::setw(22)
+            << to_string(d.state) << "  ";
+        if (d.first_stable >= 0)
+            out << "STABLE at " << std::fixed << std::setprecision(6) << static_cast<double>(d.first_stable) / ps_per_ms
+                << " ms";
+        else
+            out << "never STABLE       ";
+        out << "  restarts " << d.restarts << "  max correction " << std::setprecision(3)
+            << static_cast<double>(d.largest_step_in_sync) / ps_per_ns << " ns\n";
+    }
+    out << "  worst precision in SYNC/STABLE: " << std::fixed << std::setprecision(3)
+        << static_cast<double>(worst_precision_) / ps_per_ns << " ns over " << samples_ << " samples\n";
+}
+
+void sync_trace::close() {
+    if (!file_) return;
+    const bool failed = std::ferror(file_) != 0;
+    const bool close_failed = std::fclose(file_) != 0;
+    file_ = nullptr;
+    if (failed || close_failed) throw std::runtime_error("writing " + path_ + " failed");
+}
+
+} // namespace tte::traces

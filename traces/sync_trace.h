@@ -1,0 +1,59 @@
+#pragma once
+// The synchronisation trace: every state transition, every clock step and a precision
+// sample per integration cycle, as CSV rows in simulation order:
+//   time_ps,device,event,from,to,value_ps,reason
+// event = state (from/to = state names), clock (value = the step, local += value), or
+// precision (device "*": value = largest difference between the local clocks of the
+// devices in SYNC/STABLE at that instant, to = their count). It also keeps what the run
+// summary prints: when each device first reached STABLE, restarts, worst precision.
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ttethernet/core/observer.h"
+
+namespace tte::traces {
+
+class sync_trace : public tte::network_observer {
+  public:
+    // `path` empty: no file, statistics only. Throws std::runtime_error naming the file.
+    sync_trace(const std::string& path, const network_names& names);
+    ~sync_trace() override;
+    sync_trace(const sync_trace&) = delete;
+    sync_trace& operator=(const sync_trace&) = delete;
+
+    void on_sync_state(std::uint16_t device, sync_state from, sync_state to, const char* reason, ps_t when) override;
+    void on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) override;
+    // From the precision monitor: `spread` over `devices` synchronised devices at `when`.
+    void precision_sample(ps_t when, ps_t spread, std::size_t devices);
+
+    struct device_summary {
+        sync_state state = sync_state::init;
+        ps_t first_stable = -1;          // simulation time, -1 if never
+        std::uint32_t restarts = 0;      // from a synchronised-ish state back to INTEGRATE/UNSYNC
+        std::uint32_t transitions = 0;
+        std::uint64_t clock_steps = 0;
+        ps_t largest_step_in_sync = 0;   // |step| while SYNC/STABLE (the §3.7 corrections)
+    };
+    const device_summary* device(std::uint16_t d) const;
+    ps_t worst_precision() const { return worst_precision_; }
+    std::uint64_t precision_samples() const { return samples_; }
+    void print_summary(std::ostream& out) const;
+    void close();
+
+  private:
+    void row(ps_t when, const std::string& device, const char* event, const char* from, const char* to,
+             long long value, const char* reason);
+
+    std::string path_;
+    const network_names& names_;
+    std::FILE* file_ = nullptr;
+    std::map<std::uint16_t, device_summary> devices_;
+    ps_t worst_precision_ = 0;
+    std::uint64_t samples_ = 0;
+};
+
+} // namespace tte::traces
