@@ -39,6 +39,7 @@ void sync_trace::row(ps_t when, const std::string& device, const char* event, co
 
 void sync_trace::on_sync_state(std::uint16_t device, sync_state from, sync_state to, const char* reason, ps_t when) {
     device_summary& d = devices_[device];
+    if (is_synchronised(to) && !is_synchronised(from)) d.synchronised_since = when;
     d.state = to;
     ++d.transitions;
     if (to == sync_state::stable && d.first_stable < 0) d.first_stable = when;
@@ -49,7 +50,8 @@ void sync_trace::on_sync_state(std::uint16_t device, sync_state from, sync_state
 void sync_trace::on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) {
     device_summary& d = devices_[device];
     ++d.clock_steps;
-    if (is_synchronised(d.state) && std::llabs(delta) > d.largest_step_in_sync) d.largest_step_in_sync = std::llabs(delta);
+    const bool correction = is_synchronised(d.state) && when > d.synchronised_since;
+    if (correction && std::llabs(delta) > d.largest_step_in_sync) d.largest_step_in_sync = std::llabs(delta);
     row(when, names_.devices[device].name, "clock", "", "", delta, why);
 }
 

@@ -37,6 +37,7 @@ class sync_trace : public tte::network_observer {
         std::uint32_t transitions = 0;
         std::uint64_t clock_steps = 0;
         ps_t largest_step_in_sync = 0;   // |step| while SYNC/STABLE (the §3.7 corrections)
+        ps_t synchronised_since = -1;    // entered SYNC/STABLE (the adoption step at that instant is no correction)
     };
     const device_summary* device(std::uint16_t d) const;
     ps_t worst_precision() const { return worst_precision_; }

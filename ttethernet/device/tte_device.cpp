@@ -185,6 +185,16 @@ void tte_device::dispatch_pcf(const pcf_fields& fields) {
 
 void tte_device::step_clock(ps_t delta, const char* why) {
     clock_.correct(now_ps(), delta);
+    // Permanence is a real-time delay after reception (as6802.md §3.3): PCFs waiting to
+    // become permanent keep their instant, so their local pits move with the step. (Role
+    // timers stay at their local times: they are positions in the integration cycle.)
+    bool moved = false;
+    for (entry& e : heap_)
+        if (e.act.kind == pcf_permanent) {
+            e.local += delta;
+            moved = true;
+        }
+    if (moved) std::make_heap(heap_.begin(), heap_.end(), later{});
     if (observer_) observer_->on_clock_step(index_, delta, why, now_ps());
     arm_actions();
 }

@@ -47,7 +47,11 @@ void derive_timeouts(sync_params& p, std::uint64_t link_rate_bps, std::uint32_t 
     const ps_t drift_error = p.precision;
     // A CS/CA is a minimum-size frame: 8 bytes preamble/SFD + 64 bytes + 12 bytes IFG.
     default_to(p.cs_offset, mtd2 + cmd + frame_slot_time(min_frame_bytes, link_rate_bps));
-    default_to(p.ca_round_trip, mtd2 + cmd + p.cm_hardware_delay + p.precision);
+    // The compressed CA returns 2 mtd + cmd (+ hw) after the median CA's dispatch, and an SM's
+    // own CA lies within +-P of the median: centre the window there. (as6802.md §4.1 writes
+    // "+ P"; with the window +-ca_acceptance_window/2 = +-P that puts the expected return on
+    // the window's early edge, and an SM whose CA was later than the median misses it.)
+    default_to(p.ca_round_trip, mtd2 + cmd + p.cm_hardware_delay);
     default_to(p.ca_acceptance_window, 2 * p.precision);
     default_to(p.cm_ca_enabled_timeout,
                static_cast<ps_t>(num_channels) * (mtd2 + p.cs_offset + cmd) + drift_error);

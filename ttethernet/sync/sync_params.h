@@ -26,7 +26,7 @@
 //   cm_listen/restart_timeout
 //   cs_offset                       2*mtd + cmd + one 64-byte PCF on the wire incl. preamble
 //                                   and IFG (84 byte times at link_rate_bps)
-//   ca_round_trip                   2*mtd + cmd + hw + P
+//   ca_round_trip                   2*mtd + cmd + hw (centre of the CA acceptance window; §4.1 adds P)
 //   ca_acceptance_window            2P
 //   cm_ca_enabled_timeout           num_channels*(2*mtd + cs_offset + cmd) + drift_error
 //   ca_offset                       cm_ca_enabled_timeout (the least value the C4 constraint

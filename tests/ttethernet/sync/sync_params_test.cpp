@@ -76,7 +76,7 @@ TEST(derive_sync_params, medium_example_every_derived_field) {
     EXPECT_EQ(p.cm_sync_eval_pit, 774 * t);          // 694 + 80
     EXPECT_EQ(p.smc_sync_eval_pit, 1544 * t);        // 1464 + 80
     EXPECT_EQ(p.smc_clock_corr_pit, 1625 * t);       // 1464 + 161
-    EXPECT_EQ(p.ca_round_trip, 1544 * t);            // 1218 + 246 + 0 + 80
+    EXPECT_EQ(p.ca_round_trip, 1464 * t);            // 1218 + 246 + 0: the window's centre
     EXPECT_EQ(p.ca_acceptance_window, 160 * t);      // 2P
     for (ps_t v : {p.sm_listen_timeout, p.sm_coldstart_timeout, p.sm_restart_timeout, p.sm_restart_timeout_sync,
                    p.sm_restart_timeout_async, p.cm_listen_timeout, p.cm_restart_timeout})
@@ -120,7 +120,7 @@ TEST(derive_sync_params, hardware_delay_and_channels_enter_their_formulas) {
     EXPECT_EQ(p.compression_master_delay, 346 * t);             // 80 + 5 + 161 + 100
     EXPECT_EQ(p.smc_scheduled_receive_pit, 1564 * t);           // 1218 + 346
     EXPECT_EQ(p.cm_scheduled_pit, 694 * t);                     // no hw delay before the CP
-    EXPECT_EQ(p.ca_round_trip, (1218 + 346 + 100 + 80) * t);    // as written in §4.1
+    EXPECT_EQ(p.ca_round_trip, (1218 + 346 + 100) * t);   // 2 mtd + cmd + hw: the window's centre
     EXPECT_EQ(p.cs_offset, (1218 + 346 + 84) * t);
     EXPECT_EQ(p.cm_ca_enabled_timeout, (2 * (1218 + 1648 + 346) + 80) * t);
 }
