@@ -23,7 +23,9 @@
 # What should happen:
 #  0 ms     Partition A = {sm1, sm2, sm3, sm4, cm1} and B = {sm5, sm6, cm2}. Nobody sends IN;
 #           the listen timeouts (1 ms) expire and each side coldstarts on its own (CS relayed
-#           by its CM, CA compressed), from unrelated CS instants: two cycle phases.
+#           by its CM, CA compressed). B powers on 400 us after A, so its cycles run 400 us
+#           out of phase with A's (with simultaneous power-on the two coldstarts would be
+#           within ~100 ns of each other and simply merge when the links return).
 #  ~6 ms    Both cliques SYNC then STABLE (sync membership 4 and 2, sync thresholds 2). sc1
 #           hears both CMs but integrates only on a PCF with >= 3 bits (sc_integrate_to_sync),
 #           i.e. into A; B's 2-bit PCFs are out of its schedule and below its async threshold 3.
@@ -105,11 +107,11 @@ network:
     - { name: sm2, kind: end_system, sync: SM }
     - { name: sm3, kind: end_system, sync: SM }
     - { name: sm4, kind: end_system, sync: SM }
-    - { name: sm5, kind: end_system, sync: SM }
-    - { name: sm6, kind: end_system, sync: SM }
+    - { name: sm5, kind: end_system, sync: SM, power_on: 400 us }
+    - { name: sm6, kind: end_system, sync: SM, power_on: 400 us }
     - { name: sc1, kind: end_system, sync: SC }
     - { name: cm1, kind: switch, sync: CM }
-    - { name: cm2, kind: switch, sync: CM }
+    - { name: cm2, kind: switch, sync: CM, power_on: 400 us }
 
   links:
     - { ends: [sm1, cm1], delay: 240 ns }
