@@ -51,7 +51,8 @@ void derive_timeouts(sync_params& p, std::uint64_t link_rate_bps, std::uint32_t 
     // own CA lies within +-P of the median: centre the window there. (as6802.md §4.1 writes
     // "+ P"; with the window +-ca_acceptance_window/2 = +-P that puts the expected return on
     // the window's early edge, and an SM whose CA was later than the median misses it.)
-    default_to(p.ca_round_trip, mtd2 + cmd + p.cm_hardware_delay);
+    // A high-integrity CM relays CAs instead of compressing them (as6802.md §4.4): no cmd.
+    default_to(p.ca_round_trip, mtd2 + (p.mode == integrity::high ? 0 : cmd) + p.cm_hardware_delay);
     default_to(p.ca_acceptance_window, 2 * p.precision);
     default_to(p.cm_ca_enabled_timeout,
                static_cast<ps_t>(num_channels) * (mtd2 + p.cs_offset + cmd) + drift_error);

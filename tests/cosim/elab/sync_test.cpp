@@ -77,6 +77,19 @@ TEST(sync_medium, every_device_reaches_stable_within_the_startup_bound_and_stays
     EXPECT_GT(r.sim->stats()->delivered(traffic_class::tt), 1190u);
 }
 
+TEST(sync_medium, high_integrity_cms_relay_cs_and_ca_and_the_cluster_still_starts) {
+    sync_run r("topologies/sync_medium.yaml", {{"duration", "100 ms"}, {"network.sync.integrity", "high"}});
+    r.run();
+    // The HI CM relays each CA instead of compressing: the round trip is 2 mtd, one cmd
+    // (246 ticks) shorter, so the SMs start 19.68 us earlier than with SI CMs (5.7339 ms bound).
+    for (const char* d : all_devices) {
+        EXPECT_EQ(r.dev(d).state, sync_state::stable) << d;
+        EXPECT_LE(r.dev(d).first_stable, (71'674 - 246) * tick) << d;
+        EXPECT_EQ(r.dev(d).restarts, 0u) << d;
+    }
+    EXPECT_LE(r.trace().worst_precision(), 80 * tick);
+}
+
 // Every popcount threshold of the scenario set to `n` (as6802.md §4): with 6 SMs and n = 5 the
 // cluster runs with one SM missing.
 std::vector<std::pair<std::string, std::string>> thresholds(int n) {
