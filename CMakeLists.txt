@@ -42,6 +42,7 @@ ttesim_library(ttethernet_core DIRS ttethernet/core ttethernet/schedule ttethern
 ttesim_library(ttethernet DIRS ttethernet/link ttethernet/port ttethernet/device ttethernet/switch
                ttethernet/endsystem ttethernet/clock DEPS ttethernet_core)
 ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
+ttesim_library(rtos DIRS rtos DEPS ttethernet)
 ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp)
 ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces)
 

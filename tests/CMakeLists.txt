@@ -26,6 +26,8 @@ foreach(src IN LISTS test_srcs)
   # model tests build their benches from scenario text, so they link the whole network.
   if(rel MATCHES "^traces/")
     set(lib traces)
+  elseif(rel MATCHES "^rtos/")
+    set(lib rtos)
   elseif(rel MATCHES "^cosim/scenario/")
     set(lib scenario)
   else()

@@ -1,0 +1,46 @@
+#pragma once
+// The clock a processing element (or a sensor) runs its time-triggered actions on (paper
+// §3.1.1, "Clock synchronization"):
+//  - synchronised: it IS a reference clock, typically the one of the node's TTEthernet
+//    controller, which the synchronisation service corrects; all activations are then on
+//    the network's global time base;
+//  - independent: the PE's own local_clock with its own drift, never corrected.
+// Either way it is a mapping between simulation time and local time (local_clock); nothing
+// ticks. Only release instants go through the clock: execution times and overheads are
+// durations in simulation time (a property of the processor, not of its oscillator).
+#include "ttethernet/clock/local_clock.h"
+
+namespace tte::rtos {
+
+class pe_clock {
+  public:
+    // An independent, perfect clock.
+    pe_clock() = default;
+    static pe_clock synchronised(const local_clock& reference) {
+        pe_clock c;
+        c.reference_ = &reference;
+        return c;
+    }
+    static pe_clock independent(local_clock own) {
+        pe_clock c;
+        c.own_ = own;
+        return c;
+    }
+
+    bool is_synchronised() const { return reference_ != nullptr; }
+    // The clock in use: the reference, or the own clock. A sensor "synchronised with the PE"
+    // is built with pe_clock::synchronised(pe.clock().base()).
+    const local_clock& base() const { return reference_ ? *reference_ : own_; }
+    // The own clock of an independent PE, e.g. to step it in a test (not the reference).
+    local_clock& own() { return own_; }
+
+    ps_t local_at(ps_t sim) const { return base().local_at(sim); }
+    ps_t sim_at(ps_t local) const { return base().sim_at(local); }
+    ps_t local_now() const { return base().local_at(now_ps()); }
+
+  private:
+    local_clock own_;
+    const local_clock* reference_ = nullptr;
+};
+
+} // namespace tte::rtos

@@ -1,0 +1,26 @@
+#pragma once
+// The task states of one RTOS as VCD signals (sc_trace), viewable in GTKWave: one integer
+// per task, 0 idle, 1 ready, 2 running, 3 preempted (task_state), and one deadline-miss
+// counter per task. Build it during elaboration (sc_trace must precede sc_start) on a trace
+// file the caller created and closes. VCD is opt-in: the tracer compares every traced value
+// at every time step.
+#include <memory>
+#include <vector>
+
+#include <systemc>
+
+#include "rtos/kernel/rtos.h"
+
+namespace tte::rtos {
+
+class task_trace_vcd final : public task_observer {
+  public:
+    task_trace_vcd(sc_core::sc_trace_file* file, const rtos& pe);
+    void on_task_event(const task_info& task, const task_event& e) override;
+
+  private:
+    std::unique_ptr<int[]> state_;
+    std::unique_ptr<int[]> misses_;
+};
+
+} // namespace tte::rtos

@@ -1,0 +1,77 @@
+// Releases on the PE clock: an independent drifting clock shifts them in simulation time;
+// a synchronised PE follows its reference through corrections.
+#include <gtest/gtest.h>
+
+#include "rtos/kernel/rtos.h"
+#include "tests/rtos/rtos_test_support.h"
+
+namespace tte::rtos::test {
+namespace {
+
+using k = task_event_kind;
+
+rtos_params one_task(ps_t period, ps_t offset) {
+    rtos_params p;
+    p.tasks = {{"T", period, offset, 0, us(10), 0, execution_model::wcet, 1, {}}};
+    return p;
+}
+
+// A clock 250 ppm fast reaches local time L at simulation time ceil(L / 1.00025): the k-th
+// release (local 0.1 ms + k ms) comes earlier by 250 ppm of it.
+TEST(pe_clock, independent_drifting_clock_moves_the_releases) {
+    const local_clock fast(250'000);
+    task_recorder rec;
+    rtos pe("pe", one_task(ms(1), us(100)), pe_clock::independent(fast));
+    pe.set_observer(&rec);
+    sc_core::sc_start(to_sc(ms(10)));
+    const auto got = rec.times("T", k::release);
+    ASSERT_EQ(got.size(), 10u);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        const ps_t local = us(100) + static_cast<ps_t>(i) * ms(1);
+        EXPECT_EQ(got[i], fast.sim_at(local));
+    }
+    // e.g. the last: local 9.1 ms = 9 100 000 000 ps -> 9 100 000 000 / 1.00025 = 9 097 725 568.6 -> ..569
+    EXPECT_EQ(got[9], 9'097'725'569);
+    EXPECT_FALSE(pe.clock().is_synchronised());
+}
+
+// The reference is stepped +300 us at 2.5 ms and -100 us at 4.9 ms (as the synchronisation
+// service would), each time followed by clock_changed():
+//   releases at local 0, 1, 2 ms = sim 0, 1, 2 ms; from 2.5 ms local = sim + 0.3 ms: local 3,
+//   4, 5 ms at sim 2.7, 3.7, 4.7 ms; at 4.9 ms local = 5.2 ms is stepped to 5.1 ms, so from
+//   then on local = sim + 0.2 ms: local 6, 7 ms at sim 5.8, 6.8 ms.
+class stepper : public sc_core::sc_module {
+  public:
+    SC_HAS_PROCESS(stepper);
+    stepper(sc_core::sc_module_name n, local_clock& ref, rtos& pe) : sc_core::sc_module(n), ref_(ref), pe_(pe) {
+        SC_THREAD(run);
+    }
+
+  private:
+    void run() {
+        wait(to_sc(us(2500)));
+        ref_.correct(now_ps(), us(300));
+        pe_.clock_changed();
+        wait(to_sc(us(2400)));
+        ref_.correct(now_ps(), -us(100));
+        pe_.clock_changed();
+    }
+    local_clock& ref_;
+    rtos& pe_;
+};
+
+TEST(pe_clock, synchronised_pe_follows_corrections_of_its_reference) {
+    local_clock reference;
+    task_recorder rec;
+    rtos pe("pe", one_task(ms(1), 0), pe_clock::synchronised(reference));
+    stepper s("stepper", reference, pe);
+    pe.set_observer(&rec);
+    sc_core::sc_start(to_sc(us(7500)));
+    EXPECT_EQ(rec.times("T", k::release),
+              (std::vector<ps_t>{0, ms(1), ms(2), us(2700), us(3700), us(4700), us(5800), us(6800)}));
+    EXPECT_TRUE(pe.clock().is_synchronised());
+    EXPECT_EQ(&pe.clock().base(), &reference);
+}
+
+} // namespace
+} // namespace tte::rtos::test
