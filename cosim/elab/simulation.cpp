@@ -60,6 +60,13 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
                                                                     s.traces.snaplen));
             top_->attach(pcaps_.back().get());
         }
+        if (top_->nodes().size() > 0) {
+            const std::string path = options_.out_dir + "/tasks.csv";
+            tasks_file_.open(path, std::ios::binary);
+            if (!tasks_file_) throw std::runtime_error("cannot create '" + path + "'");
+            tasks_csv_ = std::make_unique<rtos::task_trace_csv>(tasks_file_);
+            top_->nodes().attach(tasks_csv_.get());
+        }
     }
     if (s.network.sync.enabled) {
         const bool file = !options_.out_dir.empty() && s.traces.sync;
@@ -112,6 +119,10 @@ run_report simulation::run(std::ostream& log) {
     for (auto& p : pcaps_) p->close();
     if (drops_) drops_->close();
     if (sync_trace_) sync_trace_->close();
+    if (tasks_file_.is_open()) {
+        tasks_file_.close();
+        if (!tasks_file_) throw std::runtime_error("cannot write '" + options_.out_dir + "/tasks.csv'");
+    }
     write_reports(r);
     return r;
 }

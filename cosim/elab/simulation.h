@@ -3,6 +3,7 @@
 // the kernel in slices (progress line, clean stop on request), then close every trace and
 // write the reports. Used by `ttesim run` and by end-to-end tests.
 #include <cstdint>
+#include <fstream>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "cosim/elab/network_top.h"
 #include "cosim/scenario/scenario.h"
+#include "rtos/trace/task_trace_csv.h"
 #include "traces/drop_log.h"
 #include "traces/latency_stats.h"
 #include "traces/pcap_writer.h"
@@ -59,6 +61,8 @@ class simulation {
     std::unique_ptr<traces::drop_log> drops_;
     std::unique_ptr<traces::sync_trace> sync_trace_;
     std::unique_ptr<sc_core::sc_module> sync_monitor_;
+    std::ofstream tasks_file_;                          // tasks.csv (nodes with --out)
+    std::unique_ptr<rtos::task_trace_csv> tasks_csv_;
 };
 
 } // namespace tte::cosim

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -112,6 +113,12 @@ class scenario_reader {
     void check_sync_roles();
     void read_faults(const located& at);
     void read_fault(const located& at);
+    void read_nodes(const located& at);
+    void read_node(const located& at, node_config& n);
+    void read_node_rtos(const located& at, node_config& n);
+    void read_node_task(const located& at, const node_config& n, node_task_config& t, bool& ok);
+    bool read_task_vls(const located& at, const node_config& n, bool sends, std::vector<std::uint16_t>& out);
+    void check_node_load(const located& tasks_at, const node_config& n);
 
     // Cross-section checks.
     bool derive_routes(virtual_link_config& vl, vl_source& src);
@@ -160,7 +167,8 @@ void scenario_reader::read(const YAML::Node& root) {
         d_.error(top, "the scenario is empty: expected a map with name, duration and network");
         return;
     }
-    const map_view m(d_, top, {"name", "duration", "seed", "network", "traces", "faults"}, "a map of scenario keys");
+    const map_view m(d_, top, {"name", "duration", "seed", "network", "nodes", "traces", "faults"},
+                     "a map of scenario keys");
     if (!m.valid()) return;
     if (auto v = m.require("name"); v)
         if (auto n = detail::read_name(d_, *v)) s_.name = *n;
@@ -170,6 +178,7 @@ void scenario_reader::read(const YAML::Node& root) {
         if (auto n = detail::read_integer(d_, *v, 0, std::numeric_limits<std::uint64_t>::max())) s_.seed = *n;
     if (auto v = m.require("network")) read_network(*v);
     if (auto v = m.get("faults")) read_faults(*v);
+    if (auto v = m.get("nodes")) read_nodes(*v);
     if (auto v = m.get("traces")) read_traces(*v);
 }
 
@@ -1527,6 +1536,219 @@ void scenario_reader::read_fault(const located& at) {
         }
     }
     if (ok) s_.faults.push_back(std::move(f));
+}
+
+// ---------------------------------------------------------------- nodes
+
+// nodes: { <end system>: { rtos: {...}, tasks: [...] } }, keyed by end-system name.
+void scenario_reader::read_nodes(const located& at) {
+    if (!at.node.IsMap()) {
+        d_.error(at, "expected a map from end-system name to { rtos: {...}, tasks: [...] }, got " +
+                         detail::node_kind(at.node));
+        return;
+    }
+    std::map<std::string, located> seen;
+    for (const auto& kv : at.node) {
+        const source_pos key_pos = detail::pos_of(kv.first);
+        if (!kv.first.IsScalar()) {
+            d_.error(key_pos, at.path, "expected an end-system name as key, got " + detail::node_kind(kv.first));
+            continue;
+        }
+        const std::string name = kv.first.Scalar();
+        const std::string path = detail::child_path(at.path, name);
+        const source_pos value_pos = detail::pos_of(kv.second);
+        const located entry{kv.second, path, kv.second.IsNull() || value_pos.line == 0 ? key_pos : value_pos, key_pos};
+        if (seen.count(name)) {
+            d_.error(key_pos, path, "duplicate key '" + name + "' (first at " + line_of(seen.at(name)) + ")");
+            continue;
+        }
+        seen.emplace(name, entry);
+        const device_config* dv = device(name);
+        if (!dv) {
+            d_.error(key_pos, path, "unknown end system '" + name + "': a node is keyed by the name of its end system");
+            continue;
+        }
+        if (dv->kind != device_kind::end_system) {
+            d_.error(key_pos, path, "'" + name + "' is a switch: only end systems carry a processing element");
+            continue;
+        }
+        node_config n;
+        n.device = name;
+        n.pos = key_pos;
+        read_node(entry, n);
+    }
+}
+
+void scenario_reader::read_node(const located& at, node_config& n) {
+    const map_view m(d_, at, {"rtos", "tasks"}, "a node map { rtos: {...}, tasks: [...] }");
+    if (!m.valid()) return;
+    const std::size_t errors = d_.count();
+    if (auto v = m.get("rtos")) read_node_rtos(*v, n);
+    const auto tasks_at = m.require("tasks");
+    if (!tasks_at) return;
+    const auto items = detail::read_list(d_, *tasks_at, "a list of tasks");
+    if (!items) return;
+    bool ok = true;
+    std::map<std::string, located> names;
+    for (const located& item : *items) {
+        node_task_config t;
+        bool task_ok = true;
+        read_node_task(item, n, t, task_ok);
+        if (!task_ok) {
+            ok = false;
+            continue;
+        }
+        if (auto it = names.find(t.name); it != names.end()) {
+            d_.error(item, "duplicate task name '" + t.name + "' on node '" + n.device + "' (first at " +
+                               line_of(it->second) + ")");
+            ok = false;
+            continue;
+        }
+        names.emplace(t.name, item);
+        n.tasks.push_back(std::move(t));
+    }
+    if (!ok || d_.count() != errors) return;
+    check_node_load(*tasks_at, n);
+    if (d_.count() == errors) s_.nodes.push_back(std::move(n));
+}
+
+void scenario_reader::read_node_rtos(const located& at, node_config& n) {
+    const map_view m(d_, at, {"scheduler", "context_switch", "scheduling_overhead", "clock", "drift"},
+                     "a map of RTOS settings, e.g. { scheduler: fixed_priority, context_switch: 5 us }");
+    if (!m.valid()) return;
+    if (auto v = m.get("scheduler"))
+        if (auto x = detail::read_choice(d_, *v, {"fixed_priority", "rate_monotonic", "edf"}))
+            n.scheduler = static_cast<node_scheduler>(*x);
+    if (auto v = m.get("context_switch"))
+        if (auto t = detail::read_time(d_, *v)) n.context_switch = *t;
+    if (auto v = m.get("scheduling_overhead"))
+        if (auto t = detail::read_time(d_, *v)) n.scheduling_overhead = *t;
+    bool clock_ok = true;
+    if (auto v = m.get("clock")) {
+        if (auto x = detail::read_choice(d_, *v, {"synchronized", "independent"}))
+            n.clock = *x == 0 ? node_clock::synchronised : node_clock::independent;
+        else clock_ok = false;
+    }
+    if (auto v = m.get("drift")) {
+        if (clock_ok && n.clock == node_clock::synchronised)
+            d_.error(v->key_pos, v->path,
+                     "'drift' applies to clock: independent only (a synchronized PE runs on its end system's clock)");
+        else if (auto p = detail::read_ppm(d_, *v, /*allow_negative=*/true)) n.drift_ppm = *p;
+    }
+}
+
+void scenario_reader::read_node_task(const located& at, const node_config& n, node_task_config& t, bool& ok) {
+    const map_view m(d_, at,
+                     {"name", "component", "period", "offset", "wcet", "bcet", "priority", "deadline", "sends", "reads"},
+                     "a task map, e.g. { name: ctl, period: 1 ms, wcet: 100 us, priority: 1 }");
+    if (!m.valid()) {
+        ok = false;
+        return;
+    }
+    t.pos = at.pos;
+    const std::size_t errors = d_.count();
+    if (auto v = m.require("name"))
+        if (auto x = detail::read_name(d_, *v)) t.name = *x;
+    if (auto v = m.get("component")) {
+        if (auto x = detail::read_name(d_, *v)) {
+            if (*x != "counter")
+                d_.error(*v, "unknown component '" + *x + "' (built in: counter)");
+            else t.component = *x;
+        }
+    }
+    std::optional<located> period_at, offset_at, deadline_at, bcet_at;
+    if ((period_at = m.require("period")))
+        if (auto x = detail::read_positive_time(d_, *period_at)) t.period = *x;
+    if ((offset_at = m.get("offset")))
+        if (auto x = detail::read_time(d_, *offset_at)) t.offset = *x;
+    if (auto v = m.require("wcet"))
+        if (auto x = detail::read_positive_time(d_, *v)) t.wcet = *x;
+    if ((bcet_at = m.get("bcet")))
+        if (auto x = detail::read_positive_time(d_, *bcet_at)) t.bcet = *x;
+    if (auto v = m.get("priority"))
+        if (auto x = detail::read_integer(d_, *v, 0, 1'000'000)) t.priority = static_cast<int>(*x);
+    if ((deadline_at = m.get("deadline")))
+        if (auto x = detail::read_positive_time(d_, *deadline_at)) t.deadline = *x;
+    if (auto v = m.get("sends")) read_task_vls(*v, n, true, t.sends);
+    if (auto v = m.get("reads")) read_task_vls(*v, n, false, t.reads);
+    if (d_.count() != errors) {
+        ok = false;
+        return;
+    }
+    if (t.offset >= t.period) {
+        d_.error(*offset_at, "offset " + format_time(t.offset) + " must be less than the period " + format_time(t.period));
+        ok = false;
+    }
+    if (t.bcet > t.wcet) {
+        d_.error(*bcet_at, "bcet " + format_time(t.bcet) + " must not exceed the wcet " + format_time(t.wcet));
+        ok = false;
+    }
+    if (t.deadline > t.period) {
+        d_.error(*deadline_at,
+                 "deadline " + format_time(t.deadline) + " must not exceed the period " + format_time(t.period));
+        ok = false;
+    }
+    const ps_t cycle = s_.network.cluster_cycle;
+    if (cycle > 0 && cycle % t.period != 0) {
+        d_.error(*period_at, "period " + format_time(t.period) + " does not divide the cluster cycle " + format_time(cycle));
+        ok = false;
+    }
+}
+
+// sends: [VL id] (VLs that start at this node) or reads: [VL id] (VLs delivered to it).
+bool scenario_reader::read_task_vls(const located& at, const node_config& n, bool sends, std::vector<std::uint16_t>& out) {
+    const auto items = detail::read_list(d_, at, "a list of virtual link ids, e.g. [200]");
+    if (!items) return false;
+    bool ok = true;
+    for (const located& item : *items) {
+        const auto id = detail::read_integer(d_, item, 0, 0xffff);
+        if (!id) {
+            ok = false;
+            continue;
+        }
+        const auto vl = ct_ids_.find(static_cast<std::uint16_t>(*id));
+        if (vl == ct_ids_.end()) {
+            d_.error(item, "unknown virtual link " + std::to_string(*id));
+            ok = false;
+            continue;
+        }
+        const virtual_link_config& cfg = s_.network.virtual_links[vl->second];
+        const std::string vl_line = line_of(vl_sources_[vl->second].self);
+        if (sends && cfg.from != n.device) {
+            d_.error(item, "virtual link " + std::to_string(*id) + " starts at '" + cfg.from + "' (" + vl_line +
+                               "), not at this node '" + n.device + "': a task sends only VLs of its own end system");
+            ok = false;
+            continue;
+        }
+        if (!sends && std::find(cfg.to.begin(), cfg.to.end(), n.device) == cfg.to.end()) {
+            d_.error(item, "virtual link " + std::to_string(*id) + " is not delivered to '" + n.device + "' (" +
+                               vl_line + "): add it to the VL's 'to' or read another VL");
+            ok = false;
+            continue;
+        }
+        if (std::find(out.begin(), out.end(), *id) != out.end()) {
+            d_.error(item, "virtual link " + std::to_string(*id) + " is listed twice");
+            ok = false;
+            continue;
+        }
+        out.push_back(static_cast<std::uint16_t>(*id));
+    }
+    return ok;
+}
+
+// Utilisation (sum of wcet / period, as rtos::utilisation) must not exceed 1. Exact: every
+// period divides the cluster cycle C, so it is sum(wcet * C / period) <= C in integers.
+void scenario_reader::check_node_load(const located& tasks_at, const node_config& n) {
+    const ps_t cycle = s_.network.cluster_cycle;
+    if (cycle <= 0 || n.tasks.empty()) return;
+    __int128 demand = 0;
+    for (const node_task_config& t : n.tasks) demand += static_cast<__int128>(t.wcet) * (cycle / t.period);
+    if (demand > cycle) {
+        std::ostringstream u;
+        u << std::fixed << std::setprecision(3) << static_cast<double>(demand) / static_cast<double>(cycle);
+        d_.error(tasks_at, "the tasks of node '" + n.device + "' need a utilisation of " + u.str() +
+                               " (sum of wcet / period) > 1: the PE cannot run them");
+    }
 }
 
 // ---------------------------------------------------------------- traces

@@ -154,6 +154,37 @@ struct network_config {
     sync_config sync;
 };
 
+// nodes.<end system>: the processing element of that end system's node (issue 4): an
+// abstract RTOS and its time-triggered tasks. Messages are mapped 1:1 to VLs (message id =
+// CT-ID): a task `sends` VLs that start at this node and `reads` VLs delivered to it.
+enum class node_scheduler { fixed_priority, rate_monotonic, edf };
+enum class node_clock { synchronised, independent };
+
+struct node_task_config {
+    std::string name;
+    std::string component;                // "" (a pure load) or "counter"
+    ps_t period = 0;
+    ps_t offset = 0;
+    ps_t wcet = 0;
+    ps_t bcet = 0;                        // 0: always the WCET; else uniform in [bcet, wcet]
+    int priority = 0;
+    ps_t deadline = 0;                    // relative; default the period
+    std::vector<std::uint16_t> sends;     // VL ids
+    std::vector<std::uint16_t> reads;     // VL ids
+    source_pos pos;
+};
+
+struct node_config {
+    std::string device;                   // the end system's name
+    node_scheduler scheduler = node_scheduler::fixed_priority;
+    ps_t context_switch = 0;
+    ps_t scheduling_overhead = 0;
+    node_clock clock = node_clock::synchronised;
+    double drift_ppm = 0;                 // independent clock only
+    std::vector<node_task_config> tasks;
+    source_pos pos;
+};
+
 struct scenario {
     std::string file;                     // path as given to the loader
     std::string name;
@@ -161,6 +192,7 @@ struct scenario {
     std::uint64_t seed = 1;
     network_config network;
     std::vector<fault_config> faults;
+    std::vector<node_config> nodes;       // in file order
     trace_config traces;
 
     const device_config* find_device(const std::string& n) const;

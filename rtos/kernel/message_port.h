@@ -7,7 +7,9 @@
 //  - loopback_message_port (rtos/kernel): a stand-in network for tests, optionally with TT
 //    slots on a clock and a fixed latency;
 //  - bus_message_port (rtos/hal): over the HAL and the node's TLM-2.0 bus to a network
-//    interface target (the TTEthernet end system's host interface, see network_extension.h).
+//    interface target (the TTEthernet end system's host interface, see network_extension.h);
+//  - cosim::node_message_port (cosim/elab/nodes.h): directly on an end system's host_if
+//    (ttethernet/endsystem/host_if.h), what the scenario's `nodes:` elaborate to.
 //
 // State-message semantics: reading never blocks and never consumes; the last received value
 // is kept until a newer one arrives. A message is identified by a 16-bit id that the

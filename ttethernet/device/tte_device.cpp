@@ -120,6 +120,7 @@ void tte_device::on_base_action(ps_t local_time, action& a) {
         clock_.set_drift(now_ps(), drift);
         at_local(local_time + walk_.every, {drift_step, 0, {}, 0});
         arm_actions();   // the rate changed: the head's simulation time moved
+        clock_changed();
         break;
     }
     default: break;
@@ -197,6 +198,11 @@ void tte_device::step_clock(ps_t delta, const char* why) {
     if (moved) std::make_heap(heap_.begin(), heap_.end(), later{});
     if (observer_) observer_->on_clock_step(index_, delta, why, now_ps());
     arm_actions();
+    clock_changed();
+}
+
+void tte_device::clock_changed() {
+    for (const auto& f : clock_listeners_) f();
 }
 
 void tte_device::state_changed(sync_state from, sync_state to, const char* reason) {

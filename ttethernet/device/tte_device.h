@@ -12,6 +12,7 @@
 // then handed to the role (processPCF of paper Table 1).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,9 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void set_drift_walk(const drift_walk& w, std::uint64_t seed);
     void set_power_on(ps_t sim_time) { power_on_at_ = sim_time; }
     void set_mac(const mac_address& m) { mac_ = m; }
+    // Called after every change of this device's clock (a synchronisation step, a drift-walk
+    // step), e.g. to re-arm a PE that runs on it (rtos::rtos::clock_changed).
+    void add_clock_listener(std::function<void()> f) { clock_listeners_.push_back(std::move(f)); }
 
     // --- faults and power (called at their simulation instants) ---
     void power_on();
@@ -132,6 +136,9 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void step_clock(ps_t delta, const char* why) override;
     void state_changed(sync_state from, sync_state to, const char* reason) override;
 
+    void clock_changed();
+
+    std::vector<std::function<void()>> clock_listeners_;
     std::uint16_t index_;
     bool end_system_;
     frame_pool& pool_;

@@ -76,6 +76,19 @@ frame_ref end_system::make_frame(traffic_class cls, std::uint16_t vl, std::uint3
     return f;
 }
 
+void end_system::fill_payload(frame& f) {
+    if (!host_) return;
+    // Room after the Ethernet header, the ttesim header and before the FCS (frame_codec).
+    const std::size_t overhead = eth_header_bytes + ttesim_header_bytes + fcs_bytes;
+    const std::size_t room = std::min<std::size_t>(f.data.size(), f.size > overhead ? f.size - overhead : 0);
+    f.data_len = static_cast<std::uint8_t>(std::min(room, host_->payload_for(f.vl, f.data.data(), room)));
+}
+
+void end_system::deliver(const frame& f, ps_t last_bit) {
+    if (observer_) observer_->on_deliver(index(), f, last_bit);
+    if (host_) host_->delivered(f.vl, f.data.data(), f.data_len, last_bit);
+}
+
 ps_t end_system::draw_gap(std::size_t flow) {
     const es_be_flow& f = params_.be_flows[flow];
     if (f.interval_min == f.interval_max) return f.interval_min;
@@ -88,6 +101,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         if (a.arg != tt_epoch_) break;   // a plan that was stopped or replaced
         const es_tt_send& vl = params_.tt_send[a.index];
         frame_ref f = make_frame(traffic_class::tt, vl.id, tt_seq_[a.index]++, vl.size);
+        fill_payload(*f);
         if (role() && !tt_allowed(role()->state())) drop(vl.port, *f, drop_reason::not_synchronised);
         else port(vl.port).send_tt(std::move(f));
         at_local(local_time + vl.period, {tt_dispatch, a.index, {}, tt_epoch_});
@@ -96,6 +110,7 @@ void end_system::on_action(ps_t local_time, action& a) {
     case rc_produce: {
         const es_rc_send& vl = params_.rc_send[a.index];
         frame_ref f = make_frame(traffic_class::rc, vl.id, rc_seq_[a.index]++, vl.size);
+        fill_payload(*f);
         if (!port(vl.port).enqueue_rc(rc_queue_[a.index], f)) drop(vl.port, *f, drop_reason::queue_full);
         at_local(local_time + vl.interval, {rc_produce, a.index, {}, 0});
         break;
@@ -124,7 +139,7 @@ void end_system::receive(std::uint16_t port_index, frame_ref f, ps_t /*first_bit
             if (!k) return drop(port_index, *f, drop_reason::tt_outside_window);
             if (*k == tt->last_period) return drop(port_index, *f, drop_reason::tt_duplicate);
             tt->last_period = *k;
-            if (observer_) observer_->on_deliver(index(), *f, last_bit);
+            deliver(*f, last_bit);
             return;
         }
         auto rc = std::lower_bound(rc_rx_.begin(), rc_rx_.end(), id, [](auto& s, std::uint16_t v) { return s.cfg.id < v; });
@@ -132,7 +147,7 @@ void end_system::receive(std::uint16_t port_index, frame_ref f, ps_t /*first_bit
             if (rc->last_accept != INT64_MIN && local - rc->last_accept < rc->cfg.min_gap)
                 return drop(port_index, *f, drop_reason::rc_policing);
             rc->last_accept = local;
-            if (observer_) observer_->on_deliver(index(), *f, last_bit);
+            deliver(*f, last_bit);
             return;
         }
         return drop(port_index, *f, drop_reason::unknown_ct_id);

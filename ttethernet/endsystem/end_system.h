@@ -9,13 +9,16 @@
 // (one frame per period), RC frames against the policing gap BAG - jitter, BE frames
 // against the own MAC address; accepted frames are delivered to the host (observer).
 //
-// Applications (the RTOS of a later issue) will hand frames over through the host
-// interface; for now the traffic comes from the VL/flow configuration.
+// Application data: with a host (set_host), TT and RC frames carry the host's current
+// payload of their VL (host_if::payload_for, at most the room of the frame and 64 B), and
+// accepted TT/RC frames are handed to the host (host_if::delivered). Without a host, frames
+// carry no data. The timing of the traffic always comes from the VL configuration.
 #include <cstdint>
 #include <vector>
 
 #include "ttethernet/core/random.h"
 #include "ttethernet/device/tte_device.h"
+#include "ttethernet/endsystem/host_if.h"
 
 namespace tte {
 
@@ -74,6 +77,8 @@ class end_system : public tte_device {
                const std::vector<port_spec>& ports, const end_system_params& p);
 
     void receive(std::uint16_t port, frame_ref f, ps_t first_bit, ps_t last_bit) override;
+    // The node's application (null: none). Set before the simulation starts.
+    void set_host(host_if* h) { host_ = h; }
 
   private:
     enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce };
@@ -85,8 +90,11 @@ class end_system : public tte_device {
     void plan_tt();
     frame_ref make_frame(traffic_class cls, std::uint16_t vl, std::uint32_t seq, std::uint32_t size);
     ps_t draw_gap(std::size_t flow);
+    void fill_payload(frame& f);
+    void deliver(const frame& f, ps_t last_bit);
 
     end_system_params params_;
+    host_if* host_ = nullptr;
     std::vector<std::uint32_t> tt_seq_, rc_seq_, be_seq_;
     std::int64_t tt_epoch_ = 0;                  // TT dispatch actions of an older plan are void
     std::vector<int> rc_queue_;                  // port queue index per RC VL

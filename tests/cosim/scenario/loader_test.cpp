@@ -231,6 +231,81 @@ TEST_F(Star, PlanMatchesTheReferenceTiming) {
         }
 }
 
+TEST(TwoNodeLoop, NodesRtosAndTasks) {
+    const auto r = load_scenario_file(test::source_path("topologies/two_node_loop.yaml"));
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const scenario& s = *r.value;
+    ASSERT_EQ(s.nodes.size(), 2u);
+    const node_config& a = s.nodes[0];
+    EXPECT_EQ(a.device, "a");
+    EXPECT_EQ(a.scheduler, node_scheduler::fixed_priority);
+    EXPECT_EQ(a.context_switch, 5 * ps_per_us);
+    EXPECT_EQ(a.scheduling_overhead, 2 * ps_per_us);
+    EXPECT_EQ(a.clock, node_clock::synchronised);
+    ASSERT_EQ(a.tasks.size(), 1u);
+    const node_task_config& t = a.tasks[0];
+    EXPECT_EQ(t.name, "producer");
+    EXPECT_EQ(t.component, "counter");
+    EXPECT_EQ(t.period, ps_per_ms);
+    EXPECT_EQ(t.offset, 0);
+    EXPECT_EQ(t.wcet, 100 * ps_per_us);
+    EXPECT_EQ(t.bcet, 0);
+    EXPECT_EQ(t.deadline, 0);   // = the period
+    EXPECT_EQ(t.priority, 1);
+    EXPECT_EQ(t.sends, std::vector<std::uint16_t>{200});
+    EXPECT_TRUE(t.reads.empty());
+    const node_config& b = s.nodes[1];
+    EXPECT_EQ(b.device, "b");
+    ASSERT_EQ(b.tasks.size(), 1u);
+    EXPECT_EQ(b.tasks[0].offset, 300 * ps_per_us);
+    EXPECT_EQ(b.tasks[0].reads, std::vector<std::uint16_t>{200});
+}
+
+TEST(Nodes, IndependentClockDriftEdfAndDefaults) {
+    const std::string y = R"(name: n
+duration: 10 ms
+network:
+  devices: [ { name: a, kind: end_system }, { name: b, kind: end_system } ]
+  links: [ { ends: [a, b], length: 1 m } ]
+nodes:
+  a:
+    rtos: { scheduler: edf, clock: independent, drift: -20 ppm }
+    tasks: [ { name: t, period: 2 ms, offset: 1 ms, wcet: 1 ms, bcet: 500 us, deadline: 1500 us } ]
+)";
+    const auto r = load_scenario_text(y, "n.yaml");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const node_config& n = r.value->nodes.at(0);
+    EXPECT_EQ(n.scheduler, node_scheduler::edf);
+    EXPECT_EQ(n.clock, node_clock::independent);
+    EXPECT_DOUBLE_EQ(n.drift_ppm, -20.0);
+    EXPECT_EQ(n.context_switch, 0);
+    const node_task_config& t = n.tasks.at(0);
+    EXPECT_EQ(t.priority, 0);
+    EXPECT_EQ(t.bcet, 500 * ps_per_us);
+    EXPECT_EQ(t.deadline, 1500 * ps_per_us);
+    EXPECT_TRUE(t.component.empty());
+}
+
+TEST(Nodes, UtilisationOfExactlyOneIsAccepted) {
+    const std::string y = R"(name: n
+duration: 10 ms
+network:
+  cluster_cycle: 6 ms
+  devices: [ { name: a, kind: end_system }, { name: b, kind: end_system } ]
+  links: [ { ends: [a, b], length: 1 m } ]
+nodes:
+  a:
+    tasks: [ { name: x, period: 2 ms, wcet: 1 ms }, { name: y, period: 3 ms, wcet: 1 ms }, { name: z, period: 6 ms, wcet: 1 ms } ]
+)";
+    const auto ok = load_scenario_text(y, "n.yaml");
+    EXPECT_TRUE(ok.ok()) << all_errors(ok);   // 1/2 + 1/3 + 1/6 = 1 exactly
+    load_options o;
+    o.overrides = {{"nodes.a.tasks[2].wcet", "1000001 ns"}};
+    const auto bad = load_scenario_text(y, "n.yaml", o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(all_errors(bad).find("utilisation of 1.000"), std::string::npos) << all_errors(bad);
+}
+
 TEST(DelayVsSize, LoadsWithDerivedTiming) {
     const auto r = load_scenario_file(test::source_path("topologies/delay_vs_size.yaml"));
     ASSERT_TRUE(r.ok()) << all_errors(r);
