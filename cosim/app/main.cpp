@@ -2,6 +2,8 @@
 //
 //   ttesim run FILE [--out DIR] [--duration T] [--seed N] [--set key=value]... [--quiet]
 //   ttesim check FILE...
+//   ttesim delays A.pcap [B.pcap] [--csv FILE]
+//   ttesim validate [SUITE...] [--out DIR]
 //
 // Exit codes: 0 success, 1 runtime failure (or interrupted run), 2 bad input (command line
 // or scenario file).
@@ -16,8 +18,10 @@
 #include <boost/program_options.hpp>
 #include <systemc>
 
+#include "cosim/app/validate.h"
 #include "cosim/elab/simulation.h"
 #include "cosim/scenario/loader.h"
+#include "traces/delay_extractor.h"
 
 namespace po = boost::program_options;
 using namespace tte;
@@ -36,6 +40,10 @@ const char* const overview =
     "Commands:\n"
     "  run FILE      simulate a scenario and print its summary (frames, latencies, drops)\n"
     "  check FILE... validate scenario files without simulating\n"
+    "  delays A.pcap [B.pcap]\n"
+    "                per-VL end-to-end delays between two captures (or within one)\n"
+    "  validate [SUITE...]\n"
+    "                run the validation suites of validation/ and write a report\n"
     "\n"
     "Run 'ttesim <command> --help' for the options of a command.\n"
     "Scenario files are described in topologies/README.md; try: ttesim run topologies/star.yaml\n"
@@ -88,6 +96,41 @@ int cmd_check(const std::vector<std::string>& args) {
                   << n.virtual_links.size() << " virtual links, " << n.best_effort.size() << " best-effort flows)\n";
     }
     return rc;
+}
+
+int cmd_delays(const std::vector<std::string>& args) {
+    po::options_description opts("Options of 'ttesim delays A.pcap [B.pcap]'");
+    opts.add_options()
+        ("help,h", "show this help")
+        ("csv", po::value<std::string>(), "also write the table as CSV to this file");
+    const po::variables_map vm = parse_command(args, opts);
+    if (vm.count("help")) {
+        std::cout << "Usage: ttesim delays A.pcap B.pcap [--csv FILE]\n"
+                     "       ttesim delays BOTH.pcap [--csv FILE]\n\n"
+                     "Matches every frame captured at A with the same frame captured at B and prints the\n"
+                     "end-to-end delay (B - A) per VL: count, min, mean, max, jitter, unmatched frames.\n"
+                     "Frames with the ttesim header match by (class, VL/CT-ID, sequence number); other frames\n"
+                     "(from any tool, e.g. tcpdump) by a hash of their content, grouped by destination MAC.\n"
+                     "With one capture holding both directions, successive sightings of a frame are paired.\n"
+                     "Exit code 2 if a file is missing, truncated or not an Ethernet capture.\n\n"
+                  << opts;
+        return exit_ok;
+    }
+    const auto files = vm.count("file") ? vm["file"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    if (files.empty() || files.size() > 2) {
+        std::cerr << "ttesim delays: expected one or two capture files (see ttesim delays --help)\n";
+        return exit_bad_input;
+    }
+    traces::delay_report rep;
+    try {
+        rep = traces::extract_delays_from_files(files[0], files.size() == 2 ? files[1] : files[0]);
+    } catch (const std::runtime_error& e) {
+        std::cerr << "ttesim delays: " << e.what() << "\n";
+        return exit_bad_input;
+    }
+    traces::print_delay_table(rep, std::cout);
+    if (vm.count("csv")) traces::write_delay_csv(rep, vm["csv"].as<std::string>());
+    return exit_ok;
 }
 
 void on_signal(int) { cosim::simulation::request_stop(); }
@@ -168,6 +211,8 @@ int sc_main(int argc, char* argv[]) {
     try {
         if (command == "run") return cmd_run(args);
         if (command == "check") return cmd_check(args);
+        if (command == "delays") return cmd_delays(args);
+        if (command == "validate") return app::cmd_validate(args, argv[0]);
         std::cerr << "ttesim: unknown command '" << command << "'\n\n" << overview;
         return exit_bad_input;
     } catch (const po::error& e) {

@@ -1,0 +1,445 @@
+// ttesim validate: see validate.h and validation/README.md.
+#include "cosim/app/validate.h"
+
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <boost/program_options.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "cosim/scenario/units.h"
+#include "traces/delay_extractor.h"
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace tte::app {
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_failure = 1;
+constexpr int exit_bad_input = 2;
+
+struct bad_suite : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// One simulator run: what `ttesim run` is called with.
+struct run_spec {
+    std::string scenario;                 // absolute path
+    std::string duration;                 // empty: the file's
+    std::vector<std::string> sets;        // key=value
+    std::string dir;                      // output directory (set when scheduled)
+    int status = -1;                      // exit status of the child
+    std::string key() const {
+        std::string k = scenario + "\n" + duration;
+        for (const auto& s : sets) k += "\n" + s;
+        return k;
+    }
+};
+
+enum class check_kind { equal, at_most };
+
+struct test_case {
+    std::string name;
+    std::string measure;          // latency | pcap_delay
+    traffic_class cls = traffic_class::tt;
+    std::uint16_t vl = 0;
+    std::string destination;      // latency: destination device
+    std::string from, to;         // pcap_delay: capture points
+    std::string stat;             // min | mean | max | jitter | count
+    bool is_count = false;
+    long double expected = 0;     // ps, or a count
+    long double tolerance = 0;
+    check_kind check = check_kind::equal;
+    std::string source;           // where the expected value comes from
+    std::size_t run = 0, minus_run = 0;   // indices into the run list
+    bool has_minus = false;
+    // results
+    bool ok = false;
+    bool have_value = false;
+    long double simulated = 0;
+    std::string note;
+};
+
+struct suite {
+    std::string name, title, dir;
+    std::vector<test_case> cases;
+};
+
+std::string at(const YAML::Node& n, const std::string& file) {
+    const auto m = n.Mark();
+    return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+}
+
+std::string required(const YAML::Node& c, const char* key, const std::string& file) {
+    if (!c[key] || !c[key].IsScalar()) throw bad_suite(at(c, file) + "case needs '" + key + "'");
+    return c[key].as<std::string>();
+}
+
+traffic_class class_of(const std::string& s, const YAML::Node& n, const std::string& file) {
+    if (s == "TT") return traffic_class::tt;
+    if (s == "RC") return traffic_class::rc;
+    if (s == "BE") return traffic_class::be;
+    throw bad_suite(at(n, file) + "class must be TT, RC or BE, got '" + s + "'");
+}
+
+long double value_of(const YAML::Node& n, bool is_count, const std::string& file, const char* what) {
+    const std::string text = n.as<std::string>();
+    if (is_count) {
+        const auto v = cosim::parse_integer(text);
+        if (!v) throw bad_suite(at(n, file) + what + ": " + v.error);
+        return static_cast<long double>(*v);
+    }
+    const auto v = cosim::parse_time(text, true);
+    if (!v) throw bad_suite(at(n, file) + what + ": " + v.error);
+    return static_cast<long double>(*v);
+}
+
+std::size_t add_run(std::vector<run_spec>& runs, std::map<std::string, std::size_t>& index, run_spec r) {
+    const auto it = index.find(r.key());
+    if (it != index.end()) return it->second;
+    runs.push_back(r);
+    index.emplace(r.key(), runs.size() - 1);
+    return runs.size() - 1;
+}
+
+suite load_suite(const std::string& name, const std::string& dir, std::vector<run_spec>& runs,
+                 std::map<std::string, std::size_t>& index) {
+    const std::string file = dir + "/suite.yaml";
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(file);
+    } catch (const YAML::Exception& e) {
+        throw bad_suite(file + ": " + e.what());
+    }
+    suite s;
+    s.name = name;
+    s.dir = dir;
+    s.title = root["title"] ? root["title"].as<std::string>() : name;
+    const YAML::Node cases = root["cases"];
+    if (!cases || !cases.IsSequence() || cases.size() == 0) throw bad_suite(file + ": 'cases' must be a non-empty list");
+    for (const auto& c : cases) {
+        test_case t;
+        t.name = required(c, "name", file);
+        t.measure = required(c, "measure", file);
+        if (t.measure != "latency" && t.measure != "pcap_delay")
+            throw bad_suite(at(c, file) + "measure must be latency or pcap_delay");
+        t.cls = class_of(required(c, "class", file), c, file);
+        const auto vl = cosim::parse_integer(required(c, "vl", file));
+        if (!vl || *vl > 0xffff) throw bad_suite(at(c["vl"], file) + "vl: not a 16-bit integer");
+        t.vl = static_cast<std::uint16_t>(*vl);
+        t.stat = required(c, "stat", file);
+        if (t.stat != "min" && t.stat != "mean" && t.stat != "max" && t.stat != "jitter" && t.stat != "count")
+            throw bad_suite(at(c, file) + "stat must be min, mean, max, jitter or count");
+        t.is_count = t.stat == "count";
+        t.expected = value_of(c["expected"] ? c["expected"] : YAML::Node(), t.is_count, file, "expected");
+        t.tolerance = c["tolerance"] ? value_of(c["tolerance"], t.is_count, file, "tolerance") : 0;
+        const std::string check = c["check"] ? c["check"].as<std::string>() : "equal";
+        if (check == "equal") t.check = check_kind::equal;
+        else if (check == "at_most") t.check = check_kind::at_most;
+        else throw bad_suite(at(c, file) + "check must be equal or at_most");
+        t.source = c["source"] ? c["source"].as<std::string>() : "";
+
+        run_spec r;
+        const fs::path scen = fs::path(dir) / required(c, "scenario", file);
+        if (!fs::exists(scen)) throw bad_suite(at(c, file) + "scenario " + scen.string() + " not found");
+        r.scenario = fs::absolute(scen).lexically_normal().string();
+        if (c["duration"]) r.duration = c["duration"].as<std::string>();
+        if (c["set"]) for (const auto& kv : c["set"]) r.sets.push_back(kv.as<std::string>());
+        if (t.measure == "latency") {
+            t.destination = required(c, "destination", file);
+            r.sets.push_back("traces.pcap=[]");   // latency.csv is all we need
+        } else {
+            t.from = required(c, "from", file);
+            t.to = required(c, "to", file);
+            r.sets.push_back("traces.pcap=[" + t.from + ", " + t.to + "]");
+        }
+        t.run = add_run(runs, index, r);
+        if (c["minus"]) {
+            run_spec m = r;
+            m.sets.pop_back();
+            if (c["minus"]["set"]) for (const auto& kv : c["minus"]["set"]) m.sets.push_back(kv.as<std::string>());
+            m.sets.push_back(r.sets.back());
+            t.has_minus = true;
+            t.minus_run = add_run(runs, index, m);
+        }
+        s.cases.push_back(t);
+    }
+    return s;
+}
+
+// Runs every spec as `self run ...` children, `jobs` at a time.
+void execute(std::vector<run_spec>& runs, const std::string& self, unsigned jobs) {
+    std::map<pid_t, std::size_t> active;
+    std::size_t next = 0;
+    while (next < runs.size() || !active.empty()) {
+        while (next < runs.size() && active.size() < jobs) {
+            run_spec& r = runs[next];
+            fs::create_directories(r.dir);
+            std::vector<std::string> args = {self, "run", r.scenario, "--quiet", "--out", r.dir};
+            if (!r.duration.empty()) args.insert(args.end(), {"--duration", r.duration});
+            for (const auto& s : r.sets) args.insert(args.end(), {"--set", s});
+            {
+                std::ofstream cmd(r.dir + "/command.txt");
+                for (const auto& a : args) cmd << "'" << a << "' ";
+                cmd << "\n";
+            }
+            const std::string log = r.dir + "/run.log";
+            const pid_t pid = fork();
+            if (pid < 0) throw std::runtime_error("fork failed");
+            if (pid == 0) {
+                const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                if (fd >= 0) {
+                    dup2(fd, 1);
+                    dup2(fd, 2);
+                    close(fd);
+                }
+                std::vector<char*> argv;
+                for (auto& a : args) argv.push_back(a.data());
+                argv.push_back(nullptr);
+                execv(self.c_str(), argv.data());
+                _exit(127);
+            }
+            active.emplace(pid, next++);
+        }
+        int st = 0;
+        const pid_t done = wait(&st);
+        if (done < 0) break;
+        const auto it = active.find(done);
+        if (it == active.end()) continue;
+        runs[it->second].status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+        active.erase(it);
+    }
+}
+
+// The case's value in one run; false with `why` when it cannot be had.
+bool measure(const test_case& t, const run_spec& r, long double& value, std::string& why) {
+    if (r.status != 0) {
+        why = "run failed (exit " + std::to_string(r.status) + "), see " + r.dir + "/run.log";
+        return false;
+    }
+    std::uint64_t count = 0;
+    long double mn = 0, mean = 0, mx = 0;
+    if (t.measure == "latency") {
+        std::ifstream in(r.dir + "/latency.csv");
+        std::string line;
+        bool found = false;
+        std::getline(in, line);
+        while (std::getline(in, line)) {
+            std::vector<std::string> f;
+            std::stringstream ss(line);
+            std::string cell;
+            while (std::getline(ss, cell, ',')) f.push_back(cell);
+            if (f.size() < 10) continue;
+            if (f[0] != to_string(t.cls) || f[1] != std::to_string(t.vl) || f[3] != t.destination) continue;
+            count = std::stoull(f[4]);
+            mn = std::stold(f[5]);
+            mean = std::stold(f[6]);
+            mx = std::stold(f[7]);
+            found = true;
+        }
+        if (!found) {
+            if (t.is_count) {
+                value = 0;
+                return true;
+            }
+            why = std::string("no ") + to_string(t.cls) + " " + std::to_string(t.vl) + " flow to " + t.destination +
+                  " in " + r.dir + "/latency.csv";
+            return false;
+        }
+    } else {
+        const auto rep =
+            traces::extract_delays_from_files(r.dir + "/" + t.from + ".pcap", r.dir + "/" + t.to + ".pcap");
+        const auto* f = rep.find(t.cls, t.vl);
+        if (!f || f->count == 0) {
+            why = std::string("no matched ") + to_string(t.cls) + " " + std::to_string(t.vl) + " frames between " +
+                  t.from + " and " + t.to;
+            return false;
+        }
+        count = f->count;
+        mn = static_cast<long double>(f->min);
+        mx = static_cast<long double>(f->max);
+        mean = f->mean_ps();
+    }
+    if (t.stat == "count") value = static_cast<long double>(count);
+    else if (t.stat == "min") value = mn;
+    else if (t.stat == "max") value = mx;
+    else if (t.stat == "mean") value = mean;
+    else value = mx - mn;
+    return true;
+}
+
+std::string show(long double v, bool is_count) {
+    char buf[64];
+    if (is_count) std::snprintf(buf, sizeof buf, "%.0Lf", v);
+    else std::snprintf(buf, sizeof buf, "%.6Lf us", v / 1e6L);
+    return buf;
+}
+
+std::string show_error(long double v, bool is_count) {
+    char buf[64];
+    if (is_count) std::snprintf(buf, sizeof buf, "%+.0Lf", v);
+    else if (std::fabs(v) < 1e6L) std::snprintf(buf, sizeof buf, "%+.3Lf ps", v);
+    else std::snprintf(buf, sizeof buf, "%+.6Lf us", v / 1e6L);
+    return buf;
+}
+
+std::string show_tolerance(const test_case& t) {
+    std::string s = t.check == check_kind::at_most ? "<= expected" : "";
+    char buf[64];
+    if (t.is_count) std::snprintf(buf, sizeof buf, "%.0Lf", t.tolerance);
+    else std::snprintf(buf, sizeof buf, "%.0Lf ps", t.tolerance);
+    if (t.check == check_kind::at_most) return t.tolerance == 0 ? s : s + " + " + buf;
+    return std::string("+/- ") + buf;
+}
+
+std::string find_suites_dir(const std::string& given, const char* argv0) {
+    if (!given.empty()) return given;
+    if (fs::is_directory("validation")) return "validation";
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        for (const auto& up : {exe.parent_path().parent_path() / "validation", exe.parent_path() / "validation"})
+            if (fs::is_directory(up)) return up.string();
+    }
+    return "validation";
+}
+
+} // namespace
+
+int cmd_validate(const std::vector<std::string>& args, const char* argv0) {
+    po::options_description opts("Options of 'ttesim validate [SUITE...]'");
+    opts.add_options()
+        ("help,h", "show this help")
+        ("out,o", po::value<std::string>()->default_value("out/validate"), "directory for report.md and the runs")
+        ("suites", po::value<std::string>()->default_value(""),
+         "folder holding the suites (default: ./validation, else next to the build)")
+        ("jobs,j", po::value<unsigned>()->default_value(std::max(1u, std::thread::hardware_concurrency())),
+         "simulator runs in parallel");
+    po::options_description hidden;
+    hidden.add_options()("suite", po::value<std::vector<std::string>>(), "suites");
+    po::positional_options_description pos;
+    pos.add("suite", -1);
+    po::options_description all;
+    all.add(opts).add(hidden);
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+        std::cout << "Usage: ttesim validate [SUITE...] [options]\n\n"
+                     "Runs validation suites (folders of validation/ with a README.md and a suite.yaml; all of\n"
+                     "them when none is named). Each case simulates a scenario as a child 'ttesim run' and\n"
+                     "compares one statistic with its expected value: prints a table per suite (case,\n"
+                     "expected, simulated, error, tolerance, PASS/FAIL) and writes report.md under --out.\n"
+                     "Exit code 0 all cases pass, 1 a case fails, 2 unknown suite or bad suite file.\n\n"
+                  << opts << "\nExample: ttesim validate analytical reference --out out/validate\n";
+        return exit_ok;
+    }
+    const std::string root = find_suites_dir(vm["suites"].as<std::string>(), argv0);
+    std::vector<std::string> names;
+    if (vm.count("suite")) {
+        names = vm["suite"].as<std::vector<std::string>>();
+    } else if (fs::is_directory(root)) {
+        for (const auto& e : fs::directory_iterator(root))
+            if (fs::exists(e.path() / "suite.yaml")) names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+    }
+    if (names.empty()) {
+        std::cerr << "ttesim validate: no suites found in " << root << "\n";
+        return exit_bad_input;
+    }
+    for (const auto& n : names) {
+        if (n.find('/') != std::string::npos || !fs::exists(fs::path(root) / n / "suite.yaml")) {
+            std::cerr << "ttesim validate: unknown suite '" << n << "' (no " << (fs::path(root) / n / "suite.yaml").string()
+                      << ")\n";
+            return exit_bad_input;
+        }
+    }
+    const std::string out = vm["out"].as<std::string>();
+    std::vector<run_spec> runs;
+    std::map<std::string, std::size_t> index;
+    std::vector<suite> suites;
+    try {
+        for (const auto& n : names) suites.push_back(load_suite(n, (fs::path(root) / n).string(), runs, index));
+    } catch (const bad_suite& e) {
+        std::cerr << "ttesim validate: " << e.what() << "\n";
+        return exit_bad_input;
+    }
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw std::runtime_error(out + ": cannot create directory: " + ec.message());
+    for (std::size_t i = 0; i < runs.size(); ++i) runs[i].dir = out + "/runs/" + std::to_string(i);
+
+    std::error_code sec;
+    std::string self = fs::read_symlink("/proc/self/exe", sec).string();
+    if (sec) self = argv0;
+    execute(runs, self, std::max(1u, vm["jobs"].as<unsigned>()));
+
+    bool all_ok = true;
+    std::ostringstream md;
+    md << "# ttesim validation report\n\n";
+    for (auto& s : suites) {
+        std::size_t passed = 0;
+        for (auto& t : s.cases) {
+            long double v = 0, m = 0;
+            std::string why;
+            if (!measure(t, runs[t.run], v, why) || (t.has_minus && !measure(t, runs[t.minus_run], m, why))) {
+                t.note = why;
+            } else {
+                t.have_value = true;
+                t.simulated = v - m;
+                const long double err = t.simulated - t.expected;
+                t.ok = t.check == check_kind::equal ? std::fabs(err) <= t.tolerance : err <= t.tolerance;
+            }
+            passed += t.ok;
+            all_ok = all_ok && t.ok;
+        }
+        // Console table.
+        std::cout << "suite " << s.name << ": " << s.title << "\n";
+        char line[512];
+        std::snprintf(line, sizeof line, "  %-34s %20s %20s %16s %22s  %s\n", "case", "expected", "simulated", "error",
+                      "tolerance", "result");
+        std::cout << line;
+        md << "## Suite `" << s.name << "`: " << s.title << "\n\n"
+           << "See `" << s.dir << "/README.md` for what is compared and where the expected values come from.\n\n"
+           << "| case | expected | simulated | error | tolerance | result | source |\n"
+           << "|---|---:|---:|---:|---|---|---|\n";
+        for (const auto& t : s.cases) {
+            const std::string sim = t.have_value ? show(t.simulated, t.is_count) : "-";
+            const std::string err = t.have_value ? show_error(t.simulated - t.expected, t.is_count) : "-";
+            std::snprintf(line, sizeof line, "  %-34s %20s %20s %16s %22s  %s\n", t.name.c_str(),
+                          show(t.expected, t.is_count).c_str(), sim.c_str(), err.c_str(), show_tolerance(t).c_str(),
+                          t.ok ? "PASS" : "FAIL");
+            std::cout << line;
+            if (!t.note.empty()) std::cout << "      " << t.note << "\n";
+            md << "| " << t.name << " | " << show(t.expected, t.is_count) << " | " << sim << " | " << err << " | "
+               << show_tolerance(t) << " | " << (t.ok ? "PASS" : "**FAIL**") << " | " << t.source
+               << (t.note.empty() ? "" : " (" + t.note + ")") << " |\n";
+        }
+        std::cout << "  " << passed << "/" << s.cases.size() << " passed\n\n";
+        md << "\n" << passed << " of " << s.cases.size() << " cases pass.\n\n";
+    }
+    md << (all_ok ? "All cases pass.\n" : "Some cases FAIL.\n");
+    const std::string report = out + "/report.md";
+    std::ofstream f(report);
+    f << md.str();
+    f.close();
+    if (!f) throw std::runtime_error(report + ": cannot write the report");
+    std::cout << "report: " << report << "\n";
+    return all_ok ? exit_ok : exit_failure;
+}
+
+} // namespace tte::app
