@@ -67,13 +67,7 @@ struct cm_hi_role::rules {
         return below(why, "sync clique: popcount", in.popcount, "cm_stable_sync", r.th().cm_stable_sync);
     }
     static bool stable_lost(const R& r, const cm_input& in, std::string& why) {
-        std::string unstable;
-        if (!stable_weak(r, in, why) ||
-            !at_least(unstable, "unstable cycles", r.stable_cycle_counter(), "num_unstable_cycles",
-                      r.p_.num_unstable_cycles))
-            return false;
-        why += ", " + unstable;
-        return true;
+        return unstable_too_long(why, stable_weak(r, in, why), r.stable_cycle_counter(), r.p_.num_unstable_cycles);
     }
 
     // ---- actions ----

@@ -86,12 +86,8 @@ struct sm_role::rules {
                             r.p_.relative_clique_detection);
     }
     static bool stable_lost(const sm_role& r, const in_t& in, std::string& why) {
-        std::string unstable;
-        if (!below(why, "sync eval: popcount", in.popcount, "sm_stable_sync", th(r).sm_stable_sync) ||
-            !at_least(unstable, "unstable cycles", r.stable_counter_, "num_unstable_cycles", r.p_.num_unstable_cycles))
-            return false;
-        why += ", " + unstable;
-        return true;
+        return unstable_too_long(why, below(why, "sync eval: popcount", in.popcount, "sm_stable_sync", th(r).sm_stable_sync),
+                                 r.stable_counter_, r.p_.num_unstable_cycles);
     }
     static bool stable_weak(const sm_role& r, const in_t& in, std::string& why) {
         return below(why, "sync eval: popcount", in.popcount, "sm_stable_sync", th(r).sm_stable_sync);

@@ -168,4 +168,11 @@ void smc_rounds::reset() {
     async_.clear();
 }
 
+bool unstable_too_long(std::string& why, bool weak, std::uint32_t counter, std::uint32_t num_unstable_cycles) {
+    std::string unstable;
+    if (!weak || !at_least(unstable, "unstable cycles", counter, "num_unstable_cycles", num_unstable_cycles)) return false;
+    why += ", " + unstable;
+    return true;
+}
+
 } // namespace tte

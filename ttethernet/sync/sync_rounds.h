@@ -38,6 +38,9 @@ const char* to_string(smc_event e);
 // ("<what> <value> >= <limit_name> <limit>"; an empty limit_name is left out).
 bool at_least(std::string& why, const char* what, std::int64_t value, const char* limit_name, std::int64_t limit);
 bool below(std::string& why, const char* what, std::int64_t value, const char* limit_name, std::int64_t limit);
+// STABLE lost (as6802.md §4.2-§4.5): a weak round (`weak`, its comparison already in `why`)
+// after at least num_unstable_cycles weak rounds; appends the counter comparison to `why`.
+bool unstable_too_long(std::string& why, bool weak, std::uint32_t counter, std::uint32_t num_unstable_cycles);
 // "12.3456 us": exact to the picosecond, trailing zeros dropped.
 std::string format_us(ps_t t);
 
