@@ -4,7 +4,6 @@
 #include <string>
 
 #include "ttethernet/core/frame_codec.h"
-#include "ttethernet/schedule/tt_window.h"
 
 namespace tte {
 
@@ -16,10 +15,12 @@ end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_
     be_seq_.assign(p.be_flows.size(), 0);
     for (const auto& f : p.be_flows)
         be_rng_.emplace_back(p.seed, std::string(basename()) + "/be/" + std::to_string(f.flow));
-    for (const auto& r : p.tt_receive) tt_rx_.push_back({r});
-    for (const auto& r : p.rc_receive) rc_rx_.push_back({r});
-    std::sort(tt_rx_.begin(), tt_rx_.end(), [](auto& a, auto& b) { return a.cfg.id < b.cfg.id; });
-    std::sort(rc_rx_.begin(), rc_rx_.end(), [](auto& a, auto& b) { return a.cfg.id < b.cfg.id; });
+    tt_rx_cfg_ = p.tt_receive;
+    rc_rx_cfg_ = p.rc_receive;
+    std::sort(tt_rx_cfg_.begin(), tt_rx_cfg_.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    std::sort(rc_rx_cfg_.begin(), rc_rx_cfg_.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    for (const auto& r : tt_rx_cfg_) tt_rx_.emplace_back(r.period, r.window_start, r.window_end);
+    for (const auto& r : rc_rx_cfg_) rc_rx_.emplace_back(r.min_gap);
     for (const auto& rc : params_.rc_send) rc_queue_.push_back(port(rc.port).add_rc_queue(rc.bag, rc.priority, rc.capacity));
 }
 
@@ -133,20 +134,16 @@ void end_system::receive(std::uint16_t port_index, frame_ref f, ps_t /*first_bit
     const ps_t local = clock_.local_at(last_bit);
     if (params_.ct.is_critical(f->dst)) {
         const std::uint16_t id = f->dst.ct_id_field();
-        auto tt = std::lower_bound(tt_rx_.begin(), tt_rx_.end(), id, [](auto& s, std::uint16_t v) { return s.cfg.id < v; });
-        if (tt != tt_rx_.end() && tt->cfg.id == id) {
-            const auto k = tt_period_of_arrival(local, tt->cfg.period, tt->cfg.window_start, tt->cfg.window_end);
-            if (!k) return drop(port_index, *f, drop_reason::tt_outside_window);
-            if (*k == tt->last_period) return drop(port_index, *f, drop_reason::tt_duplicate);
-            tt->last_period = *k;
+        const auto id_of = [](const auto& c) { return c.id; };
+        if (const int tt = find_by_id(tt_rx_cfg_, id, id_of); tt >= 0) {
+            std::int64_t period = 0;
+            if (const auto why = tt_rx_[static_cast<std::size_t>(tt)].accept(local, period))
+                return drop(port_index, *f, *why);
             deliver(*f, last_bit);
             return;
         }
-        auto rc = std::lower_bound(rc_rx_.begin(), rc_rx_.end(), id, [](auto& s, std::uint16_t v) { return s.cfg.id < v; });
-        if (rc != rc_rx_.end() && rc->cfg.id == id) {
-            if (rc->last_accept != INT64_MIN && local - rc->last_accept < rc->cfg.min_gap)
-                return drop(port_index, *f, drop_reason::rc_policing);
-            rc->last_accept = local;
+        if (const int rc = find_by_id(rc_rx_cfg_, id, id_of); rc >= 0) {
+            if (!rc_rx_[static_cast<std::size_t>(rc)].accept(local)) return drop(port_index, *f, drop_reason::rc_policing);
             deliver(*f, last_bit);
             return;
         }

@@ -18,6 +18,7 @@
 
 #include "ttethernet/core/random.h"
 #include "ttethernet/device/tte_device.h"
+#include "ttethernet/schedule/acceptance.h"
 #include "ttethernet/endsystem/host_if.h"
 
 namespace tte {
@@ -100,16 +101,10 @@ class end_system : public tte_device {
     std::vector<int> rc_queue_;                  // port queue index per RC VL
     std::vector<random_stream> be_rng_;
     // Receive state, sorted by CT-ID for binary search.
-    struct tt_rx_state {
-        es_tt_receive cfg;
-        std::int64_t last_period = INT64_MIN;
-    };
-    struct rc_rx_state {
-        es_rc_receive cfg;
-        ps_t last_accept = INT64_MIN;
-    };
-    std::vector<tt_rx_state> tt_rx_;
-    std::vector<rc_rx_state> rc_rx_;
+    std::vector<es_tt_receive> tt_rx_cfg_;   // sorted by CT-ID, parallel to tt_rx_
+    std::vector<tt_acceptance> tt_rx_;
+    std::vector<es_rc_receive> rc_rx_cfg_;   // sorted by CT-ID, parallel to rc_rx_
+    std::vector<rc_policer> rc_rx_;
 };
 
 } // namespace tte

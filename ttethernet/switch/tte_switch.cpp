@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "ttethernet/core/frame_codec.h"
-#include "ttethernet/schedule/tt_window.h"
 
 namespace tte {
 
@@ -12,8 +11,8 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
     : tte_device(name, index, pool, clock, ports, /*end_system=*/false), params_(p) {
     std::sort(params_.tt.begin(), params_.tt.end(), [](auto& a, auto& b) { return a.id < b.id; });
     std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
-    tt_state_.resize(params_.tt.size());
-    rc_state_.resize(params_.rc.size());
+    for (const auto& vl : params_.tt) tt_state_.emplace_back(vl.period, vl.window_start, vl.window_end);
+    for (const auto& vl : params_.rc) rc_state_.push_back({rc_policer(vl.min_gap), {}});
     for (const auto& [mac, port] : params_.static_table) learn(mac, port);
     for (std::size_t i = 0; i < params_.rc.size(); ++i) {
         const sw_rc_vl& vl = params_.rc[i];
@@ -38,31 +37,24 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
         return;
     }
     const std::uint16_t id = f->dst.ct_id_field();
-    auto tt = std::lower_bound(params_.tt.begin(), params_.tt.end(), id, [](auto& v, std::uint16_t x) { return v.id < x; });
-    if (tt != params_.tt.end() && tt->id == id)
-        return receive_tt(static_cast<std::size_t>(tt - params_.tt.begin()), in_port, std::move(f), local);
-    auto rc = std::lower_bound(params_.rc.begin(), params_.rc.end(), id, [](auto& v, std::uint16_t x) { return v.id < x; });
-    if (rc != params_.rc.end() && rc->id == id)
-        return receive_rc(static_cast<std::size_t>(rc - params_.rc.begin()), in_port, std::move(f), local);
+    const auto id_of = [](const auto& vl) { return vl.id; };
+    if (const int tt = find_by_id(params_.tt, id, id_of); tt >= 0)
+        return receive_tt(static_cast<std::size_t>(tt), in_port, std::move(f), local);
+    if (const int rc = find_by_id(params_.rc, id, id_of); rc >= 0)
+        return receive_rc(static_cast<std::size_t>(rc), in_port, std::move(f), local);
     drop(in_port, *f, drop_reason::unknown_ct_id);
 }
 
 void tte_switch::receive_tt(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
     const sw_tt_vl& vl = params_.tt[i];
-    const auto k = tt_period_of_arrival(local, vl.period, vl.window_start, vl.window_end);
-    if (!k) return drop(in_port, *f, drop_reason::tt_outside_window);
-    if (*k == tt_state_[i].last_period) return drop(in_port, *f, drop_reason::tt_duplicate);
-    tt_state_[i].last_period = *k;
-    const ps_t period_start = *k * vl.period;
+    std::int64_t k = 0;
+    if (const auto why = tt_state_[i].accept(local, k)) return drop(in_port, *f, *why);
+    const ps_t period_start = k * vl.period;
     for (const auto& [out, send] : vl.egress) at_local(period_start + send, {tt_send, out, f, 0});
 }
 
 void tte_switch::receive_rc(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
-    const sw_rc_vl& vl = params_.rc[i];
-    rc_state& st = rc_state_[i];
-    if (st.last_accept != INT64_MIN && local - st.last_accept < vl.min_gap)
-        return drop(in_port, *f, drop_reason::rc_policing);
-    st.last_accept = local;
+    if (!rc_state_[i].policer.accept(local)) return drop(in_port, *f, drop_reason::rc_policing);
     const ps_t ready = now_ps() + params_.technology_latency;
     pipeline_.push_back({ready, std::move(f), static_cast<std::int32_t>(i), in_port});
     if (pipeline_.size() == 1) pipeline_head_.notify(to_sc(ready - now_ps()));

@@ -14,6 +14,7 @@
 
 #include "ttethernet/core/ring.h"
 #include "ttethernet/device/tte_device.h"
+#include "ttethernet/schedule/acceptance.h"
 
 namespace tte {
 
@@ -59,14 +60,11 @@ class tte_switch : public tte_device {
     void learn(const mac_address& m, std::uint16_t port);
 
     switch_params params_;
-    struct tt_state {
-        std::int64_t last_period = INT64_MIN;
-    };
+    std::vector<tt_acceptance> tt_state_;   // parallel to params_.tt
     struct rc_state {
-        ps_t last_accept = INT64_MIN;
+        rc_policer policer;
         std::vector<int> queue;    // egress port queue index, parallel to sw_rc_vl::egress
     };
-    std::vector<tt_state> tt_state_;
     std::vector<rc_state> rc_state_;
     // Frames in the technology-latency pipeline (constant latency keeps it in time order).
     struct delayed {

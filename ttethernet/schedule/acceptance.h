@@ -1,0 +1,57 @@
+#pragma once
+// The per-VL acceptance rules that switches and end systems apply alike (as6802.md §6.2,
+// §6.3), and the CT-ID lookup they both need. Pure logic on local times.
+#include <algorithm>
+#include <climits>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "ttethernet/core/observer.h"
+#include "ttethernet/schedule/tt_window.h"
+
+namespace tte {
+
+// TT: a frame is accepted if its last bit falls inside the VL's receive window of some
+// period, and only the first one of each period.
+class tt_acceptance {
+  public:
+    tt_acceptance(ps_t period, ps_t window_start, ps_t window_end)
+        : period_(period), start_(window_start), end_(window_end) {}
+    // The period index of an accepted frame, or the reason it is dropped.
+    std::optional<drop_reason> accept(ps_t local_arrival, std::int64_t& period_index) {
+        const auto k = tt_period_of_arrival(local_arrival, period_, start_, end_);
+        if (!k) return drop_reason::tt_outside_window;
+        if (*k == last_period_) return drop_reason::tt_duplicate;
+        last_period_ = period_index = *k;
+        return std::nullopt;
+    }
+
+  private:
+    ps_t period_, start_, end_;
+    std::int64_t last_period_ = INT64_MIN;
+};
+
+// RC policing: drop a frame whose gap to the last accepted frame is below BAG - jitter.
+class rc_policer {
+  public:
+    explicit rc_policer(ps_t min_gap) : min_gap_(min_gap) {}
+    bool accept(ps_t local_arrival) {
+        if (last_accept_ != INT64_MIN && local_arrival - last_accept_ < min_gap_) return false;
+        last_accept_ = local_arrival;
+        return true;
+    }
+
+  private:
+    ps_t min_gap_;
+    ps_t last_accept_ = INT64_MIN;
+};
+
+// Index of the element whose `id_of(e)` equals `id` in a vector sorted by it, or -1.
+template <typename T, typename IdOf>
+int find_by_id(const std::vector<T>& sorted, std::uint16_t id, IdOf id_of) {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), id, [&](const T& e, std::uint16_t v) { return id_of(e) < v; });
+    return it != sorted.end() && id_of(*it) == id ? static_cast<int>(it - sorted.begin()) : -1;
+}
+
+} // namespace tte
