@@ -43,7 +43,8 @@ ttesim_library(ttethernet DIRS ttethernet/link ttethernet/port ttethernet/device
                ttethernet/endsystem ttethernet/clock DEPS ttethernet_core)
 ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
 ttesim_library(rtos DIRS rtos DEPS ttethernet)
-ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp)
+ttesim_library(components DIRS cosim/components DEPS)
+ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp components)
 ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces rtos)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/app/*.cpp)

@@ -16,6 +16,9 @@
 #include <sstream>
 #include <tuple>
 
+#include "cosim/components/component.h"
+#include "cosim/scenario/physical_units.h"
+#include "cosim/scenario/plant_reader.h"
 #include "cosim/scenario/tt_plan.h"
 #include "cosim/scenario/units.h"
 #include "cosim/scenario/yaml_reader.h"
@@ -117,6 +120,12 @@ class scenario_reader {
     void read_node(const located& at, node_config& n);
     void read_node_rtos(const located& at, node_config& n);
     void read_node_task(const located& at, const node_config& n, node_task_config& t, bool& ok);
+    void read_task_component(const map_view& m, node_task_config& t);
+    void read_node_sensors(const located& at, node_config& n);
+    void read_node_actuators(const located& at, node_config& n);
+    void read_node_isrs(const located& at, node_config& n);
+    bool read_device_refs(const located& at, const node_config& n, bool sensors, std::vector<std::string>& out);
+    void check_node_signals(const located& at, const node_config& n);
     bool read_task_vls(const located& at, const node_config& n, bool sends, std::vector<std::uint16_t>& out);
     void check_node_load(const located& tasks_at, const node_config& n);
 
@@ -155,6 +164,7 @@ class scenario_reader {
     std::map<std::uint16_t, std::size_t> ct_ids_;      // CT-ID -> virtual_links index
     std::vector<link_source> link_sources_;            // aligned with s_.network.links
     std::vector<vl_source> vl_sources_;                // aligned with s_.network.virtual_links
+    std::set<std::string> rejected_devices_;           // sensors/actuators of the current node with errors
 };
 
 // ---------------------------------------------------------------- top level
@@ -167,7 +177,7 @@ void scenario_reader::read(const YAML::Node& root) {
         d_.error(top, "the scenario is empty: expected a map with name, duration and network");
         return;
     }
-    const map_view m(d_, top, {"name", "duration", "seed", "network", "nodes", "traces", "faults"},
+    const map_view m(d_, top, {"name", "duration", "seed", "network", "nodes", "plant", "traces", "faults"},
                      "a map of scenario keys");
     if (!m.valid()) return;
     if (auto v = m.require("name"); v)
@@ -178,6 +188,7 @@ void scenario_reader::read(const YAML::Node& root) {
         if (auto n = detail::read_integer(d_, *v, 0, std::numeric_limits<std::uint64_t>::max())) s_.seed = *n;
     if (auto v = m.require("network")) read_network(*v);
     if (auto v = m.get("faults")) read_faults(*v);
+    if (auto v = m.get("plant")) detail::read_plant(d_, *v, s_.plant);
     if (auto v = m.get("nodes")) read_nodes(*v);
     if (auto v = m.get("traces")) read_traces(*v);
 }
@@ -501,7 +512,7 @@ const std::vector<std::string> rc_only_keys{"bag", "jitter", "interval", "start"
 void scenario_reader::read_virtual_link(const located& at) {
     const map_view m(d_, at,
                      {"id", "class", "from", "to", "route", "size", "period", "offset", "schedule", "bag", "jitter",
-                      "interval", "start", "priority"},
+                      "interval", "start", "priority", "signals"},
                      "a virtual link map, e.g. { id: 100, class: TT, from: node1, to: [node2], ... }");
     if (!m.valid()) return;
     virtual_link_config vl;
@@ -534,6 +545,25 @@ void scenario_reader::read_virtual_link(const located& at) {
             }
         if (*cls == 0) read_tt_fields(m, vl, src, ok);
         else read_rc_fields(m, vl, ok);
+    }
+    if (auto v = m.get("signals")) {
+        if (auto names = detail::read_names(d_, *v)) {
+            for (const auto& [name, where] : *names) {
+                if (std::find(vl.signals.begin(), vl.signals.end(), name) != vl.signals.end()) {
+                    d_.error(where, "signal '" + name + "' is listed twice");
+                    continue;
+                }
+                vl.signals.push_back(name);
+            }
+            // Payload room: the frame minus Ethernet header, ttesim header and FCS, at most 64 B.
+            const std::size_t overhead = eth_header_bytes + ttesim_header_bytes + fcs_bytes;
+            const std::size_t room = std::min<std::size_t>(64, vl.size > overhead ? vl.size - overhead : 0);
+            if (vl.size > 0 && vl.signals.size() * 8 > room)
+                d_.error(*v, std::to_string(vl.signals.size()) + " signals need " + std::to_string(vl.signals.size() * 8) +
+                                 " B of payload but a " + std::to_string(vl.size) + " B frame carries " +
+                                 std::to_string(room) + " B (size - " + std::to_string(overhead) +
+                                 " B of headers, at most 64 B)");
+        }
     }
     // Routes need only a valid source and destinations: check them even when other fields
     // are bad, now that the links are known.
@@ -1580,16 +1610,28 @@ void scenario_reader::read_nodes(const located& at) {
 }
 
 void scenario_reader::read_node(const located& at, node_config& n) {
-    const map_view m(d_, at, {"rtos", "tasks"}, "a node map { rtos: {...}, tasks: [...] }");
+    const map_view m(d_, at, {"rtos", "bus", "sensors", "actuators", "isrs", "tasks"},
+                     "a node map { rtos: {...}, tasks: [...] }");
     if (!m.valid()) return;
     const std::size_t errors = d_.count();
     if (auto v = m.get("rtos")) read_node_rtos(*v, n);
+    if (auto v = m.get("bus")) {
+        const map_view bm(d_, *v, {"latency"}, "a map { latency: 100 ns }");
+        if (bm.valid())
+            if (auto x = bm.get("latency"))
+                if (auto t = detail::read_time(d_, *x)) n.bus_latency = *t;
+    }
+    rejected_devices_.clear();
+    if (auto v = m.get("sensors")) read_node_sensors(*v, n);
+    if (auto v = m.get("actuators")) read_node_actuators(*v, n);
+    if (auto v = m.get("isrs")) read_node_isrs(*v, n);
     const auto tasks_at = m.require("tasks");
     if (!tasks_at) return;
     const auto items = detail::read_list(d_, *tasks_at, "a list of tasks");
     if (!items) return;
     bool ok = true;
     std::map<std::string, located> names;
+    for (const isr_config& i : n.isrs) names.emplace(i.name, located{YAML::Node(), "", i.pos, i.pos});
     for (const located& item : *items) {
         node_task_config t;
         bool task_ok = true;
@@ -1599,8 +1641,8 @@ void scenario_reader::read_node(const located& at, node_config& n) {
             continue;
         }
         if (auto it = names.find(t.name); it != names.end()) {
-            d_.error(item, "duplicate task name '" + t.name + "' on node '" + n.device + "' (first at " +
-                               line_of(it->second) + ")");
+            d_.error(item, "duplicate task name '" + t.name + "' on node '" + n.device + "' (first at line " +
+                               std::to_string(it->second.pos.line) + ")");
             ok = false;
             continue;
         }
@@ -1609,11 +1651,12 @@ void scenario_reader::read_node(const located& at, node_config& n) {
     }
     if (!ok || d_.count() != errors) return;
     check_node_load(*tasks_at, n);
+    check_node_signals(*tasks_at, n);
     if (d_.count() == errors) s_.nodes.push_back(std::move(n));
 }
 
 void scenario_reader::read_node_rtos(const located& at, node_config& n) {
-    const map_view m(d_, at, {"scheduler", "context_switch", "scheduling_overhead", "clock", "drift"},
+    const map_view m(d_, at, {"scheduler", "context_switch", "scheduling_overhead", "clock", "drift", "phase"},
                      "a map of RTOS settings, e.g. { scheduler: fixed_priority, context_switch: 5 us }");
     if (!m.valid()) return;
     if (auto v = m.get("scheduler"))
@@ -1629,17 +1672,252 @@ void scenario_reader::read_node_rtos(const located& at, node_config& n) {
             n.clock = *x == 0 ? node_clock::synchronised : node_clock::independent;
         else clock_ok = false;
     }
-    if (auto v = m.get("drift")) {
-        if (clock_ok && n.clock == node_clock::synchronised)
+    for (const char* key : {"drift", "phase"}) {
+        auto v = m.get(key);
+        if (!v) continue;
+        if (clock_ok && n.clock == node_clock::synchronised) {
             d_.error(v->key_pos, v->path,
-                     "'drift' applies to clock: independent only (a synchronized PE runs on its end system's clock)");
-        else if (auto p = detail::read_ppm(d_, *v, /*allow_negative=*/true)) n.drift_ppm = *p;
+                     std::string("'") + key +
+                         "' applies to clock: independent only (a synchronized PE runs on its end system's clock)");
+            continue;
+        }
+        if (std::string(key) == "drift") {
+            if (auto p = detail::read_ppm(d_, *v, /*allow_negative=*/true)) n.drift_ppm = *p;
+        } else if (auto t = detail::read_time(d_, *v)) {
+            n.phase = *t;
+        }
+    }
+}
+
+void scenario_reader::read_node_sensors(const located& at, node_config& n) {
+    const auto items = detail::read_list(d_, at, "a list of sensors");
+    if (!items) return;
+    const auto sig = detail::signature_of(s_.plant);
+    for (const located& item : *items) {
+        const map_view m(d_, item, {"name", "variable", "signal", "period", "offset", "irq", "clock", "drift"},
+                         "a sensor map, e.g. { name: speed, variable: v_host, period: 10 ms, irq: 1 }");
+        if (!m.valid()) continue;
+        sensor_config c;
+        c.pos = item.pos;
+        const std::size_t errors = d_.count();
+        if (auto v = m.require("name"))
+            if (auto x = detail::read_name(d_, *v)) c.name = *x;
+        if (auto v = m.require("variable")) {
+            if (auto x = detail::read_name(d_, *v)) {
+                c.variable = *x;
+                if (!s_.plant.present)
+                    d_.error(*v, "sensor reads plant variable '" + *x + "' but the scenario has no plant: section");
+                else if (std::find(sig.outputs.begin(), sig.outputs.end(), *x) == sig.outputs.end())
+                    d_.error(*v, "the plant (" + s_.plant.model + ") has no output variable '" + *x + "'");
+            }
+        }
+        c.signal = c.name;
+        if (auto v = m.get("signal"))
+            if (auto x = detail::read_name(d_, *v)) c.signal = *x;
+        std::optional<located> period_at, offset_at;
+        if ((period_at = m.require("period")))
+            if (auto x = detail::read_positive_time(d_, *period_at)) c.period = *x;
+        if ((offset_at = m.get("offset")))
+            if (auto x = detail::read_time(d_, *offset_at)) c.offset = *x;
+        if (auto v = m.get("irq"))
+            if (auto x = detail::read_integer(d_, *v, 1, 255)) c.irq = static_cast<std::uint32_t>(*x);
+        if (auto v = m.get("clock"))
+            if (auto x = detail::read_choice(d_, *v, {"pe", "independent"})) c.own_clock = *x == 1;
+        if (auto v = m.get("drift")) {
+            if (!c.own_clock) d_.error(v->key_pos, v->path, "'drift' applies to clock: independent only");
+            else if (auto p = detail::read_ppm(d_, *v, true)) c.drift_ppm = *p;
+        }
+        if (!c.name.empty()) rejected_devices_.insert(c.name);   // until it passes every check
+        if (d_.count() != errors) continue;
+        if (c.offset >= c.period) {
+            d_.error(*offset_at, "offset " + format_time(c.offset) + " must be less than the period " + format_time(c.period));
+            continue;
+        }
+        // Paper §3.3: two samples within one plant step would read the same values.
+        if (s_.plant.present && c.period < s_.plant.step) {
+            d_.error(*period_at, "sensing period " + format_time(c.period) + " is shorter than the plant step " +
+                                     format_time(s_.plant.step) + ": successive samples would read the same step");
+            continue;
+        }
+        bool dup = false;
+        for (const sensor_config& o : n.sensors) dup = dup || o.name == c.name;
+        for (const actuator_config& o : n.actuators) dup = dup || o.name == c.name;
+        if (dup) {
+            d_.error(item, "duplicate device name '" + c.name + "' on node '" + n.device + "'");
+            continue;
+        }
+        rejected_devices_.erase(c.name);
+        n.sensors.push_back(std::move(c));
+    }
+}
+
+void scenario_reader::read_node_actuators(const located& at, node_config& n) {
+    const auto items = detail::read_list(d_, at, "a list of actuators");
+    if (!items) return;
+    const auto sig = detail::signature_of(s_.plant);
+    for (const located& item : *items) {
+        const map_view m(d_, item, {"name", "variable", "signal"}, "an actuator map, e.g. { name: throttle, variable: throttle }");
+        if (!m.valid()) continue;
+        actuator_config c;
+        c.pos = item.pos;
+        const std::size_t errors = d_.count();
+        if (auto v = m.require("name"))
+            if (auto x = detail::read_name(d_, *v)) c.name = *x;
+        if (auto v = m.require("variable")) {
+            if (auto x = detail::read_name(d_, *v)) {
+                c.variable = *x;
+                if (!s_.plant.present)
+                    d_.error(*v, "actuator writes plant variable '" + *x + "' but the scenario has no plant: section");
+                else if (std::find(sig.inputs.begin(), sig.inputs.end(), *x) == sig.inputs.end())
+                    d_.error(*v, "the plant (" + s_.plant.model + ") has no input variable '" + *x + "'");
+            }
+        }
+        c.signal = c.name;
+        if (auto v = m.get("signal"))
+            if (auto x = detail::read_name(d_, *v)) c.signal = *x;
+        if (d_.count() != errors) {
+            if (!c.name.empty()) rejected_devices_.insert(c.name);
+            continue;
+        }
+        bool dup = false;
+        for (const sensor_config& o : n.sensors) dup = dup || o.name == c.name;
+        for (const actuator_config& o : n.actuators) dup = dup || o.name == c.name;
+        if (dup) {
+            d_.error(item, "duplicate device name '" + c.name + "' on node '" + n.device + "'");
+            continue;
+        }
+        n.actuators.push_back(std::move(c));
+    }
+}
+
+void scenario_reader::read_node_isrs(const located& at, node_config& n) {
+    const auto items = detail::read_list(d_, at, "a list of interrupt service routines");
+    if (!items) return;
+    for (const located& item : *items) {
+        const map_view m(d_, item, {"name", "irq", "wcet", "priority", "samples"},
+                         "an ISR map, e.g. { name: radar_isr, irq: 1, wcet: 5 us, samples: [radar] }");
+        if (!m.valid()) continue;
+        isr_config c;
+        c.pos = item.pos;
+        const std::size_t errors = d_.count();
+        if (auto v = m.require("name"))
+            if (auto x = detail::read_name(d_, *v)) c.name = *x;
+        std::optional<located> irq_at;
+        if ((irq_at = m.require("irq")))
+            if (auto x = detail::read_integer(d_, *irq_at, 1, 255)) c.irq = static_cast<std::uint32_t>(*x);
+        if (auto v = m.require("wcet"))
+            if (auto x = detail::read_positive_time(d_, *v)) c.wcet = *x;
+        if (auto v = m.get("priority"))
+            if (auto x = detail::read_integer(d_, *v, 0, 1'000'000)) c.priority = static_cast<int>(*x);
+        if (auto v = m.get("samples")) read_device_refs(*v, n, true, c.samples);
+        if (d_.count() != errors) continue;
+        bool raised = false;
+        for (const sensor_config& s : n.sensors) raised = raised || s.irq == c.irq;
+        if (!raised) {
+            d_.error(*irq_at, "no sensor of node '" + n.device + "' raises IRQ " + std::to_string(c.irq) +
+                                  ": the ISR would never run");
+            continue;
+        }
+        bool dup = false;
+        for (const isr_config& o : n.isrs) {
+            if (o.name == c.name) {
+                d_.error(item, "duplicate ISR name '" + c.name + "'");
+                dup = true;
+            } else if (o.irq == c.irq) {
+                d_.error(*irq_at, "IRQ " + std::to_string(c.irq) + " already has the ISR '" + o.name + "'");
+                dup = true;
+            }
+        }
+        if (!dup) n.isrs.push_back(std::move(c));
+    }
+}
+
+// samples: [sensor] or actuates: [actuator] of this node.
+bool scenario_reader::read_device_refs(const located& at, const node_config& n, bool sensors, std::vector<std::string>& out) {
+    const auto names = detail::read_names(d_, at);
+    if (!names) return false;
+    bool ok = true;
+    for (const auto& [name, where] : *names) {
+        bool known = false;
+        if (sensors)
+            for (const sensor_config& s : n.sensors) known = known || s.name == name;
+        else
+            for (const actuator_config& a : n.actuators) known = known || a.name == name;
+        if (!known && rejected_devices_.count(name)) {   // reported where it is declared
+            ok = false;
+            continue;
+        }
+        if (!known) {
+            d_.error(where, std::string("node '") + n.device + "' has no " + (sensors ? "sensor" : "actuator") + " '" +
+                                name + "' (declare it under nodes." + n.device + (sensors ? ".sensors" : ".actuators") + ")");
+            ok = false;
+            continue;
+        }
+        if (std::find(out.begin(), out.end(), name) != out.end()) {
+            d_.error(where, "'" + name + "' is listed twice");
+            ok = false;
+            continue;
+        }
+        out.push_back(name);
+    }
+    return ok;
+}
+
+void scenario_reader::read_task_component(const map_view& m, node_task_config& t) {
+    const auto comp_at = m.get("component");
+    if (comp_at)
+        if (auto x = detail::read_name(d_, *comp_at)) {
+            if (*x == "counter" || components::find_component(*x)) t.component = *x;
+            else {
+                std::string known = "counter";
+                for (const auto& c : components::catalogue()) known += ", " + c.kind;
+                d_.error(*comp_at, "unknown component '" + *x + "' (built in: " + known + ")");
+            }
+        }
+    const components::component_spec* spec = components::find_component(t.component);
+    const auto params_at = m.get("params");
+    const auto bind_at = m.get("bind");
+    for (const auto& [key, at] : {std::pair<const char*, std::optional<located>>{"params", params_at}, {"bind", bind_at}})
+        if (at && !spec) {
+            d_.error(at->key_pos, at->path, std::string("'") + key + "' needs a component with " + key +
+                                                (t.component.empty() ? " (this task has none)"
+                                                                     : " ('" + t.component + "' has none)"));
+        }
+    if (!spec) return;
+    components::param_values given;
+    if (params_at) {
+        std::vector<const char*> allowed;
+        for (const auto& p : spec->params) allowed.push_back(p.name.c_str());
+        const map_view pm(d_, *params_at, allowed, "a map of component parameters");
+        if (pm.valid())
+            for (const auto& p : spec->params)
+                if (auto v = pm.get(p.name)) {
+                    const auto text = detail::read_scalar(d_, *v, describe(p.kind));
+                    if (!text) continue;
+                    const auto r = parse_physical(*text, p.kind);
+                    if (!r) d_.error(*v, r.error);
+                    else given[p.name] = *r;
+                }
+    }
+    t.params = components::with_defaults(*spec, given);
+    if (spec->check)
+        for (const std::string& e : spec->check(t.params))
+            d_.error(params_at ? *params_at : *comp_at, "component '" + spec->kind + "': " + e);
+    if (bind_at) {
+        std::vector<const char*> allowed;
+        for (const auto& s : spec->inputs) allowed.push_back(s.c_str());
+        for (const auto& s : spec->outputs) allowed.push_back(s.c_str());
+        const map_view bm(d_, *bind_at, allowed, "a map from component signal to shared variable");
+        if (bm.valid())
+            for (const auto& [key, v] : bm.entries())
+                if (auto x = detail::read_name(d_, v)) t.bind[key] = *x;
     }
 }
 
 void scenario_reader::read_node_task(const located& at, const node_config& n, node_task_config& t, bool& ok) {
     const map_view m(d_, at,
-                     {"name", "component", "period", "offset", "wcet", "bcet", "priority", "deadline", "sends", "reads"},
+                     {"name", "component", "params", "bind", "period", "offset", "wcet", "bcet", "priority", "deadline",
+                      "sends", "reads", "samples", "actuates"},
                      "a task map, e.g. { name: ctl, period: 1 ms, wcet: 100 us, priority: 1 }");
     if (!m.valid()) {
         ok = false;
@@ -1649,13 +1927,7 @@ void scenario_reader::read_node_task(const located& at, const node_config& n, no
     const std::size_t errors = d_.count();
     if (auto v = m.require("name"))
         if (auto x = detail::read_name(d_, *v)) t.name = *x;
-    if (auto v = m.get("component")) {
-        if (auto x = detail::read_name(d_, *v)) {
-            if (*x != "counter")
-                d_.error(*v, "unknown component '" + *x + "' (built in: counter)");
-            else t.component = *x;
-        }
-    }
+    read_task_component(m, t);
     std::optional<located> period_at, offset_at, deadline_at, bcet_at;
     if ((period_at = m.require("period")))
         if (auto x = detail::read_positive_time(d_, *period_at)) t.period = *x;
@@ -1671,6 +1943,9 @@ void scenario_reader::read_node_task(const located& at, const node_config& n, no
         if (auto x = detail::read_positive_time(d_, *deadline_at)) t.deadline = *x;
     if (auto v = m.get("sends")) read_task_vls(*v, n, true, t.sends);
     if (auto v = m.get("reads")) read_task_vls(*v, n, false, t.reads);
+    if (auto v = m.get("samples")) read_device_refs(*v, n, true, t.samples);
+    std::optional<located> actuates_at;
+    if ((actuates_at = m.get("actuates"))) read_device_refs(*actuates_at, n, false, t.actuates);
     if (d_.count() != errors) {
         ok = false;
         return;
@@ -1692,6 +1967,53 @@ void scenario_reader::read_node_task(const located& at, const node_config& n, no
     if (cycle > 0 && cycle % t.period != 0) {
         d_.error(*period_at, "period " + format_time(t.period) + " does not divide the cluster cycle " + format_time(cycle));
         ok = false;
+    }
+    // Paper §3.3: an actuation period shorter than the plant step loses writes.
+    if (actuates_at && s_.plant.present && t.period < s_.plant.step) {
+        d_.error(*period_at, "actuation period " + format_time(t.period) + " is shorter than the plant step " +
+                                 format_time(s_.plant.step) + ": writes within one step would be lost");
+        ok = false;
+    }
+}
+
+// Every signal a component reads or a VL sends must be written by something on the PE: a
+// sensor fetched by a task or ISR, a received VL's signals or another component's outputs.
+// Otherwise it would silently stay 0 for the whole run.
+void scenario_reader::check_node_signals(const located& at, const node_config& n) {
+    std::set<std::string> written;
+    auto sensor_signal = [&n](const std::string& sensor) {
+        for (const sensor_config& s : n.sensors)
+            if (s.name == sensor) return s.signal;
+        return sensor;
+    };
+    for (const isr_config& i : n.isrs)
+        for (const std::string& s : i.samples) written.insert(sensor_signal(s));
+    auto bound = [](const node_task_config& t, const std::string& sig) {
+        const auto it = t.bind.find(sig);
+        return it == t.bind.end() ? sig : it->second;
+    };
+    for (const node_task_config& t : n.tasks) {
+        for (const std::string& s : t.samples) written.insert(sensor_signal(s));
+        for (const std::uint16_t vl : t.reads)
+            for (const std::string& sig : s_.network.virtual_links[ct_ids_.at(vl)].signals) written.insert(sig);
+        if (const auto* spec = components::find_component(t.component))
+            for (const std::string& o : spec->outputs) written.insert(bound(t, o));
+    }
+    for (const node_task_config& t : n.tasks) {
+        auto need = [&](const std::string& sig, const std::string& what) {
+            if (!written.count(sig))
+                d_.error(at, "task '" + t.name + "' on node '" + n.device + "' " + what + " signal '" + sig +
+                                 "', which nothing on this node writes (no sensor sampled into it, no received "
+                                 "virtual link carries it, no component outputs it)");
+        };
+        if (const auto* spec = components::find_component(t.component))
+            for (const std::string& i : spec->inputs) need(bound(t, i), "reads");
+        for (const std::uint16_t vl : t.sends)
+            for (const std::string& sig : s_.network.virtual_links[ct_ids_.at(vl)].signals)
+                need(sig, "sends (VL " + std::to_string(vl) + ")");
+        for (const std::string& a : t.actuates)
+            for (const actuator_config& ac : n.actuators)
+                if (ac.name == a) need(ac.signal, "actuates '" + a + "' with");
     }
 }
 
@@ -1754,8 +2076,54 @@ void scenario_reader::check_node_load(const located& tasks_at, const node_config
 // ---------------------------------------------------------------- traces
 
 void scenario_reader::read_traces(const located& at) {
-    const map_view m(d_, at, {"pcap", "snaplen", "stats", "sync"}, "a map of trace settings");
+    const map_view m(d_, at, {"pcap", "snaplen", "stats", "sync", "signals", "tasks", "timing"}, "a map of trace settings");
     if (!m.valid()) return;
+    if (auto v = m.get("signals"))
+        if (auto names = detail::read_names(d_, *v))
+            for (const auto& [name, where] : *names) {
+                const std::size_t dot = name.find('.');
+                if (dot == std::string::npos || dot == 0 || dot + 1 == name.size()) {
+                    d_.error(where, "expected 'plant.<variable>' or '<node>.<signal>', got '" + name + "'");
+                    continue;
+                }
+                const std::string owner = name.substr(0, dot), var = name.substr(dot + 1);
+                if (owner == "plant") {
+                    if (!s_.plant.present) {
+                        d_.error(where, "'" + name + "': the scenario has no plant: section");
+                        continue;
+                    }
+                    const auto sig = detail::signature_of(s_.plant);
+                    if (std::find(sig.outputs.begin(), sig.outputs.end(), var) == sig.outputs.end() &&
+                        std::find(sig.inputs.begin(), sig.inputs.end(), var) == sig.inputs.end()) {
+                        d_.error(where, "the plant (" + s_.plant.model + ") has no variable '" + var + "'");
+                        continue;
+                    }
+                } else {
+                    const node_config* node = nullptr;
+                    for (const node_config& n : s_.nodes)
+                        if (n.device == owner) node = &n;
+                    if (!node) {
+                        d_.error(where, "'" + name + "': no node '" + owner + "' (nodes are keyed by end-system name)");
+                        continue;
+                    }
+                }
+                s_.traces.signals.push_back(name);
+            }
+    if (auto v = m.get("tasks"))
+        if (auto b = detail::read_bool(d_, *v)) s_.traces.tasks = *b;
+    if (auto v = m.get("timing")) {
+        const auto w = detail::read_list(d_, *v, "a [from, to] window of simulation time, e.g. [0 ms, 20 ms]");
+        if (w && w->size() != 2) d_.error(*v, "expected a [from, to] window of simulation time");
+        else if (w) {
+            const auto a = detail::read_time(d_, (*w)[0]);
+            const auto b = detail::read_time(d_, (*w)[1]);
+            if (a && b && *b <= *a) d_.error((*w)[1], "the window must end after it starts");
+            else if (a && b) {
+                s_.traces.timing_from = *a;
+                s_.traces.timing_to = *b;
+            }
+        }
+    }
     auto pcap = m.get("pcap");
     // An empty list is a valid way to switch captures off (e.g. --set 'traces.pcap=[]').
     if (pcap && pcap->node.IsSequence() && pcap->node.size() == 0) pcap.reset();

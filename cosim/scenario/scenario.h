@@ -106,6 +106,9 @@ struct virtual_link_config {
     ps_t period = 0;
     ps_t offset = 0;                      // send offset in the period at the source
     std::map<std::string, tt_hop_override> schedule;   // keyed by device name
+    // State message carried (issue 4): the payload is these signals of the sender's shared
+    // memory, 8-byte doubles in this order; receivers unpack them into theirs.
+    std::vector<std::string> signals;
     // RC
     ps_t bag = 0;
     ps_t jitter = 0;                      // policing accepts gaps >= bag - jitter
@@ -133,6 +136,11 @@ struct trace_config {
     std::uint32_t snaplen = 0;            // bytes kept per pcap record; 0 = the whole frame
     bool stats = true;                    // per-VL latency statistics (CSV/JSON)
     bool sync = true;                     // sync trace CSV (state changes, clock corrections), when sync runs
+    // Signals recorded at every plant step into signals.csv: "plant.<variable>" or
+    // "<node>.<shared variable>" (issue 5). Empty: the plant's outputs and inputs.
+    std::vector<std::string> signals;
+    bool tasks = true;                    // tasks.csv / tasks.vcd / timing.svg when there are nodes
+    ps_t timing_from = 0, timing_to = 0;  // window of timing.svg (0, 0: the first two longest periods)
 };
 
 struct network_config {
@@ -162,7 +170,7 @@ enum class node_clock { synchronised, independent };
 
 struct node_task_config {
     std::string name;
-    std::string component;                // "" (a pure load) or "counter"
+    std::string component;                // "" (a pure load), "counter" or a catalogue kind (cosim/components)
     ps_t period = 0;
     ps_t offset = 0;
     ps_t wcet = 0;
@@ -171,6 +179,45 @@ struct node_task_config {
     ps_t deadline = 0;                    // relative; default the period
     std::vector<std::uint16_t> sends;     // VL ids
     std::vector<std::uint16_t> reads;     // VL ids
+    // Devices on the node bus: sensor registers read when the job starts (into the shared
+    // variable of the sensor's signal) and actuators written when it finishes.
+    std::vector<std::string> samples;     // sensor names
+    std::vector<std::string> actuates;    // actuator names
+    std::map<std::string, double> params; // component parameters, SI, defaults filled in
+    // Component signal -> shared variable of this PE (unlisted signals use their own name).
+    std::map<std::string, std::string> bind;
+    source_pos pos;
+};
+
+// nodes.<es>.sensors[]: an active sensor on the node bus (paper §3.1.4): samples a plant
+// variable every period of its clock, latches it and raises its IRQ.
+struct sensor_config {
+    std::string name;
+    std::string variable;                 // plant output variable
+    std::string signal;                   // shared variable filled when the PE fetches it (default: name)
+    ps_t period = 0, offset = 0;
+    std::uint32_t irq = 0;                // 0: raises no IRQ (polled by tasks' `samples`)
+    bool own_clock = false;               // `clock: independent` (own drifting clock) or `pe` (default)
+    double drift_ppm = 0;
+    source_pos pos;
+};
+
+// nodes.<es>.actuators[]: a passive actuator (paper §3.1.4): a plant input variable written by tasks.
+struct actuator_config {
+    std::string name;
+    std::string variable;                 // plant input variable
+    std::string signal;                   // shared variable written to it (default: name)
+    source_pos pos;
+};
+
+// nodes.<es>.isrs[]: an interrupt service routine released by a sensor's IRQ; it fetches the
+// sensors it `samples` over the bus into shared memory.
+struct isr_config {
+    std::string name;
+    std::uint32_t irq = 0;
+    ps_t wcet = 0;
+    int priority = 0;
+    std::vector<std::string> samples;
     source_pos pos;
 };
 
@@ -181,7 +228,36 @@ struct node_config {
     ps_t scheduling_overhead = 0;
     node_clock clock = node_clock::synchronised;
     double drift_ppm = 0;                 // independent clock only
+    ps_t phase = 0;                       // independent clock only: its local time at simulation time 0
+    ps_t bus_latency = 0;                 // per node-bus transaction
     std::vector<node_task_config> tasks;
+    std::vector<isr_config> isrs;
+    std::vector<sensor_config> sensors;
+    std::vector<actuator_config> actuators;
+    source_pos pos;
+};
+
+// plant: the physical layer (issue 5). One model, stepped every `step`; its variables are
+// what sensors read and actuators write.
+struct speed_point {
+    double t = 0;                          // s
+    double v = 0;                          // m/s
+};
+struct plant_config {
+    bool present = false;
+    std::string model = "vehicle_pair";
+    std::string vehicle = "ode";           // host dynamics: ode (multibody) | longitudinal (Eigen)
+    ps_t step = 1'000'000'000;             // 1 ms
+    std::map<std::string, double> vehicle_params;   // host vehicle parameters given (SI), by key
+    std::vector<std::pair<double, double>> torque_map;   // given: (engine rad/s, Nm); empty = default
+    double host_speed = 0, host_position = 0;        // m/s, m
+    double lead_position = 100;                      // m
+    std::vector<speed_point> lead_profile{{0, 0}};
+    double radar_range = 100;                        // m
+    double set_speed = 80 / 3.6, time_gap = 1.5;     // the driver's settings (plant outputs)
+    // Summary metrics: window of the oscillation amplitude and the spacing policy of the gap error.
+    double metric_from = 25, metric_to = 45;         // s
+    double standstill = 5;                           // m
     source_pos pos;
 };
 
@@ -193,6 +269,7 @@ struct scenario {
     network_config network;
     std::vector<fault_config> faults;
     std::vector<node_config> nodes;       // in file order
+    plant_config plant;
     trace_config traces;
 
     const device_config* find_device(const std::string& n) const;

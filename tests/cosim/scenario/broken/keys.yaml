@@ -1,7 +1,7 @@
 # Unknown keys at every level (with did-you-mean hints), a duplicate key, a non-scalar key;
 # a misspelt required key also reads as missing.
 # Each "expect" line is the start of one diagnostic (after "<file>:"); there are no others.
-# expect: 20:1: plant: unknown key 'plant'; allowed: name, duration,
+# expect: 20:1: plants: unknown key 'plants' (did you mean 'plant'?); allowed: name, duration,
 # expect: 21:1: name: duplicate key 'name' (first at line 18)
 # expect: 23:3: network.clocks: unknown key 'clocks' (did you mean 'clock'?); allowed: rate,
 # expect: 25:36: network.devices[0].role: unknown key 'role'; allowed: name, kind, mac,
@@ -17,7 +17,7 @@
 
 name: keys
 duration: 1 s
-plant: {}
+plants: {}
 name: again
 network:
   clocks: { min_ppm: 5 ppm }

@@ -7,7 +7,7 @@
 # expect: 40:3: nodes.sw: 'sw' is a switch: only end systems carry a processing element
 # expect: 43:24: nodes.a.rtos.scheduler: unknown value 'round_robin' (expected fixed_priority | rate_monotonic | edf)
 # expect: 43:80: nodes.a.rtos.drift: 'drift' applies to clock: independent only (a synchronized PE runs on its end system's clock)
-# expect: 45:32: nodes.a.tasks[0].component: unknown component 'pid' (built in: counter)
+# expect: 45:32: nodes.a.tasks[0].component: unknown component 'pid' (built in: counter,
 # expect: 46:29: nodes.a.tasks[1].period: period 3 ms does not divide the cluster cycle 10 ms
 # expect: 47:69: nodes.a.tasks[2].sends[0]: virtual link 11 starts at 'b' (line 36), not at this node 'a': a task sends only VLs of its own end system
 # expect: 47:82: nodes.a.tasks[2].reads[0]: virtual link 10 is not delivered to 'a' (line 35): add it to the VL's 'to' or read another VL
