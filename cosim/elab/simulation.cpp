@@ -60,12 +60,30 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
                                                                     s.traces.snaplen));
             top_->attach(pcaps_.back().get());
         }
-        if (top_->nodes().size() > 0) {
+        if (top_->nodes().size() > 0 && s.traces.tasks) {
             const std::string path = options_.out_dir + "/tasks.csv";
             tasks_file_.open(path, std::ios::binary);
             if (!tasks_file_) throw std::runtime_error("cannot create '" + path + "'");
             tasks_csv_ = std::make_unique<rtos::task_trace_csv>(tasks_file_);
             top_->nodes().attach(tasks_csv_.get());
+            // GTKWave view of the task states (sc_trace: must be set up before sc_start).
+            vcd_ = sc_core::sc_create_vcd_trace_file((options_.out_dir + "/tasks").c_str());
+            if (!vcd_) throw std::runtime_error("cannot create '" + options_.out_dir + "/tasks.vcd'");
+            vcd_->set_time_unit(1, sc_core::SC_NS);
+            for (std::size_t i = 0; i < top_->nodes().size(); ++i) {
+                vcd_tracers_.push_back(std::make_unique<rtos::task_trace_vcd>(vcd_, top_->nodes().pe(i)));
+                top_->nodes().attach(vcd_tracers_.back().get());
+            }
+            // Paper Fig. 13: by default the first two periods of the slowest task.
+            ps_t from = s.traces.timing_from, to = s.traces.timing_to;
+            if (to == 0) {
+                ps_t longest = 0;
+                for (const node_config& n : s.nodes)
+                    for (const node_task_config& t : n.tasks) longest = std::max(longest, t.period);
+                to = std::min<ps_t>(2 * longest, s.duration);
+            }
+            timing_ = std::make_unique<rtos::timing_diagram>(from, to);
+            top_->nodes().attach(timing_.get());
         }
     }
     if (s.network.sync.enabled) {
@@ -123,6 +141,16 @@ run_report simulation::run(std::ostream& log) {
         tasks_file_.close();
         if (!tasks_file_) throw std::runtime_error("cannot write '" + options_.out_dir + "/tasks.csv'");
     }
+    if (vcd_) {
+        sc_core::sc_close_vcd_trace_file(vcd_);
+        vcd_ = nullptr;
+    }
+    if (timing_) {
+        const std::string path = options_.out_dir + "/timing.svg";
+        std::ofstream svg(path, std::ios::binary);
+        svg << timing_->svg("Task timing, " + scenario_.name);
+        if (!svg) throw std::runtime_error("cannot write '" + path + "'");
+    }
     write_reports(r);
     return r;
 }
@@ -144,6 +172,13 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
     out << "\n";
     if (stats_) stats_->print_summary(out);
     if (sync_trace_) sync_trace_->print_summary(out);
+    for (std::size_t i = 0; i < top_->nodes().size(); ++i) {
+        rtos::rtos& pe = top_->nodes().pe(i);
+        const auto& c = pe.stats();
+        out << "PE " << top_->nodes().name(i) << ": " << c.completions << " jobs done, " << c.deadline_misses
+            << " deadline misses, " << c.preemptions << " preemptions, " << c.irqs << " IRQs, "
+            << top_->nodes().bus_transactions(i) << " bus transactions\n";
+    }
     if (!options_.out_dir.empty()) out << "outputs in " << options_.out_dir << "\n";
 }
 

@@ -12,6 +12,8 @@
 #include "cosim/elab/network_top.h"
 #include "cosim/scenario/scenario.h"
 #include "rtos/trace/task_trace_csv.h"
+#include "rtos/trace/task_trace_vcd.h"
+#include "rtos/trace/timing_diagram.h"
 #include "traces/drop_log.h"
 #include "traces/latency_stats.h"
 #include "traces/pcap_writer.h"
@@ -63,6 +65,9 @@ class simulation {
     std::unique_ptr<sc_core::sc_module> sync_monitor_;
     std::ofstream tasks_file_;                          // tasks.csv (nodes with --out)
     std::unique_ptr<rtos::task_trace_csv> tasks_csv_;
+    sc_core::sc_trace_file* vcd_ = nullptr;             // tasks.vcd
+    std::vector<std::unique_ptr<rtos::task_trace_vcd>> vcd_tracers_;
+    std::unique_ptr<rtos::timing_diagram> timing_;      // timing.svg
 };
 
 } // namespace tte::cosim

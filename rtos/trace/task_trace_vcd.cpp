@@ -3,7 +3,8 @@
 namespace tte::rtos {
 
 task_trace_vcd::task_trace_vcd(sc_core::sc_trace_file* file, const rtos& pe)
-    : state_(new int[pe.task_count()]()), misses_(new int[pe.task_count()]()) {
+    : pe_(pe.name()),
+      state_(new int[pe.task_count()]()), misses_(new int[pe.task_count()]()) {
     for (std::size_t i = 0; i < pe.task_count(); ++i) {
         const std::string base = std::string(pe.name()) + "." + pe.task(i).name;
         sc_core::sc_trace(file, state_[i], base + ".state");
@@ -12,6 +13,7 @@ task_trace_vcd::task_trace_vcd(sc_core::sc_trace_file* file, const rtos& pe)
 }
 
 void task_trace_vcd::on_task_event(const task_info& task, const task_event& e) {
+    if (task.pe != pe_) return;
     int& s = state_[task.index];
     switch (e.kind) {
     case task_event_kind::release: s = static_cast<int>(task_state::ready); break;

@@ -5,6 +5,7 @@
 // file the caller created and closes. VCD is opt-in: the tracer compares every traced value
 // at every time step.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <systemc>
@@ -19,6 +20,7 @@ class task_trace_vcd final : public task_observer {
     void on_task_event(const task_info& task, const task_event& e) override;
 
   private:
+    std::string pe_;   // events of other PEs (one hub feeds every tracer) are ignored
     std::unique_ptr<int[]> state_;
     std::unique_ptr<int[]> misses_;
 };
