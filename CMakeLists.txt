@@ -23,6 +23,16 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+# ODE's headers choose dReal from ode/precision.h (double unless dIDESINGLE is defined) and
+# the imported target carries the library's own cflags; the library must have been built
+# with the same precision, which its .pc file records. (Checked again at run time with
+# dCheckConfiguration in plant/vehicle/ode_vehicle.cpp.)
+pkg_get_variable(ODE_PRECISION ode precision)
+if(NOT ODE_PRECISION STREQUAL "dDOUBLE" OR ODE_CFLAGS MATCHES "dSINGLE|dIDESINGLE")
+  message(FATAL_ERROR "ODE must be built in double precision (ode.pc says '${ODE_PRECISION}', cflags '${ODE_CFLAGS}')")
+endif()
 
 # One library per concern; sources are every .cpp under the folder (no list to keep in sync).
 function(ttesim_library name)
@@ -45,6 +55,8 @@ ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
 ttesim_library(rtos DIRS rtos DEPS ttethernet)
 ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp)
 ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces rtos)
+# plant: models in plain C++ (Eigen, ODE); only plant/wrapper uses SystemC.
+ttesim_library(plant DIRS plant DEPS PkgConfig::SYSTEMC Eigen3::Eigen PkgConfig::ODE)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/app/*.cpp)
 add_executable(ttesim ${app_srcs})
