@@ -55,7 +55,7 @@ ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
 ttesim_library(rtos DIRS rtos DEPS ttethernet)
 ttesim_library(components DIRS cosim/components DEPS)
 ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp components)
-ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces rtos)
+ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces rtos plant)
 # plant: models in plain C++ (Eigen, ODE); only plant/wrapper uses SystemC.
 ttesim_library(plant DIRS plant DEPS PkgConfig::SYSTEMC Eigen3::Eigen PkgConfig::ODE)
 

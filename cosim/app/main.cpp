@@ -18,6 +18,7 @@
 #include <boost/program_options.hpp>
 #include <systemc>
 
+#include "cosim/app/compare.h"
 #include "cosim/app/validate.h"
 #include "cosim/elab/simulation.h"
 #include "cosim/scenario/loader.h"
@@ -44,6 +45,9 @@ const char* const overview =
     "                per-VL end-to-end delays between two captures (or within one)\n"
     "  validate [SUITE...]\n"
     "                run the validation suites of validation/ and write a report\n"
+    "  compare FILE...\n"
+    "                run several plant scenarios (e.g. the ACC variants) and compare their\n"
+    "                control performance in one table and overlay plots\n"
     "\n"
     "Run 'ttesim <command> --help' for the options of a command.\n"
     "Scenario files are described in topologies/README.md; try: ttesim run topologies/star.yaml\n"
@@ -213,6 +217,7 @@ int sc_main(int argc, char* argv[]) {
         if (command == "check") return cmd_check(args);
         if (command == "delays") return cmd_delays(args);
         if (command == "validate") return app::cmd_validate(args, argv[0]);
+        if (command == "compare") return app::cmd_compare(args, argv[0]);
         std::cerr << "ttesim: unknown command '" << command << "'\n\n" << overview;
         return exit_bad_input;
     } catch (const po::error& e) {

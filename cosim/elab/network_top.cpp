@@ -271,7 +271,8 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
         links_.back()->b_to_a.out.bind(pa.rx);
     }
 
-    nodes_ = std::make_unique<node_set>(s, devices());
+    if (s.plant.present) plant_ = std::make_unique<physical_layer>(s.plant);
+    nodes_ = std::make_unique<node_set>(s, devices(), plant_.get());
 
     std::vector<fault_injector::step> steps;
     for (const fault_config& f : s.faults) {

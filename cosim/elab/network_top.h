@@ -9,6 +9,7 @@
 #include <systemc>
 
 #include "cosim/elab/nodes.h"
+#include "cosim/elab/physical_layer.h"
 #include "cosim/scenario/scenario.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/device/tte_device.h"
@@ -36,11 +37,14 @@ class network_top : public sc_core::sc_module {
     std::vector<tte_device*> devices() const;
     // The processing elements of the scenario's `nodes:` (empty set without them).
     node_set& nodes() { return *nodes_; }
+    // The physical layer of the scenario's `plant:` (null without one).
+    physical_layer* plant() { return plant_.get(); }
 
   private:
     frame_pool pool_;   // declared first: destroyed after every frame holder
     std::vector<std::unique_ptr<tte_device>> devices_;
     std::vector<std::unique_ptr<tte::link>> links_;
+    std::unique_ptr<physical_layer> plant_;   // before nodes_: sensors and actuators use it
     std::unique_ptr<node_set> nodes_;   // after devices_: its PEs run on device clocks
     std::vector<std::pair<port_id, port_id>> link_ends_;   // sender port of a_to_b, of b_to_a
     std::unique_ptr<sc_core::sc_module> faults_;

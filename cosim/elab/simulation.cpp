@@ -1,6 +1,7 @@
 #include "cosim/elab/simulation.h"
 
 #include "cosim/elab/sync_monitor.h"
+#include "traces/plot/svg_plot.h"
 
 #include <csignal>
 #include <ctime>
@@ -86,6 +87,20 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
             top_->nodes().attach(timing_.get());
         }
     }
+    if (physical_layer* plant = top_->plant()) {
+        // Default: every plant variable.
+        std::vector<std::string> signals = s.traces.signals;
+        if (signals.empty())
+            for (const auto& v : plant->model().variables()) signals.push_back("plant." + v.name);
+        std::ostream* csv = nullptr;
+        if (!options_.out_dir.empty()) {
+            const std::string path = options_.out_dir + "/signals.csv";
+            signals_file_.open(path, std::ios::binary);
+            if (!signals_file_) throw std::runtime_error("cannot create '" + path + "'");
+            csv = &signals_file_;
+        }
+        plant->record(signals, top_->nodes(), csv);
+    }
     if (s.network.sync.enabled) {
         const bool file = !options_.out_dir.empty() && s.traces.sync;
         sync_trace_ = std::make_unique<traces::sync_trace>(file ? options_.out_dir + "/sync.csv" : "", top_->names());
@@ -134,8 +149,13 @@ run_report simulation::run(std::ostream& log) {
     r.delta_cycles = sc_core::sc_delta_count() - delta0;
     if (stats_)
         for (int c = 0; c < traffic_class_count; ++c) r.frame_hops += stats_->transmitted(static_cast<traffic_class>(c));
+    if (physical_layer* plant = top_->plant()) plant->finish();
     for (auto& p : pcaps_) p->close();
     if (drops_) drops_->close();
+    if (signals_file_.is_open()) {
+        signals_file_.close();
+        if (!signals_file_) throw std::runtime_error("cannot write '" + options_.out_dir + "/signals.csv'");
+    }
     if (sync_trace_) sync_trace_->close();
     if (tasks_file_.is_open()) {
         tasks_file_.close();
@@ -152,6 +172,7 @@ run_report simulation::run(std::ostream& log) {
         if (!svg) throw std::runtime_error("cannot write '" + path + "'");
     }
     write_reports(r);
+    write_plant_outputs(r);
     return r;
 }
 
@@ -179,6 +200,18 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
             << " deadline misses, " << c.preemptions << " preemptions, " << c.irqs << " IRQs, "
             << top_->nodes().bus_transactions(i) << " bus transactions\n";
     }
+    if (const physical_layer* plant = top_->plant()) {
+        const auto m = plant->compute_metrics();
+        const plant_config& c = plant->config();
+        out << std::setprecision(3) << "plant " << c.model << " (" << c.vehicle << "), " << m.steps << " steps of "
+            << seconds(c.step) << ": host top speed " << std::setprecision(2) << m.max_v_host_kmh << " km/h, final "
+            << m.final_v_host_kmh << " km/h; minimum gap " << m.min_gap_m << " m"
+            << (m.collision ? " -- COLLISION" : "") << "\n";
+        out << "  oscillation amplitude " << std::setprecision(3) << m.oscillation_kmh << " km/h (v_host - 2 s centred mean, "
+            << std::defaultfloat << c.metric_from << "-" << c.metric_to << " s); final gap error " << std::fixed
+            << std::setprecision(2) << m.final_gap_error_m << " m (gap - (" << std::defaultfloat << c.standstill
+            << " m + " << c.time_gap << " s x v_host))\n";
+    }
     if (!options_.out_dir.empty()) out << "outputs in " << options_.out_dir << "\n";
 }
 
@@ -189,6 +222,68 @@ void simulation::write_reports(const run_report& r) const {
     std::ofstream run(options_.out_dir + "/run.txt");
     print_summary(r, run);
     if (!run) throw std::runtime_error("cannot write '" + options_.out_dir + "/run.txt'");
+}
+
+} // namespace tte::cosim
+
+namespace tte::cosim {
+
+// plant.json (the figures of the summary, for scripts and `ttesim compare`) and the plots of
+// paper Fig. 10: velocities and gap over the run.
+void simulation::write_plant_outputs(const run_report& r) const {
+    const physical_layer* plant = top_->plant();
+    if (options_.out_dir.empty() || !plant) return;
+    const auto m = plant->compute_metrics();
+    std::uint64_t misses = 0;
+    for (std::size_t i = 0; i < top_->nodes().size(); ++i) misses += top_->nodes().pe(i).stats().deadline_misses;
+    {
+        const std::string path = options_.out_dir + "/plant.json";
+        std::ofstream j(path, std::ios::binary);
+        j << std::setprecision(9) << "{\n  \"model\": \"" << plant->config().model << "\",\n  \"vehicle\": \""
+          << plant->config().vehicle << "\",\n  \"steps\": " << m.steps << ",\n  \"simulated_s\": "
+          << static_cast<double>(r.simulated) / ps_per_s << ",\n  \"oscillation_kmh\": " << m.oscillation_kmh
+          << ",\n  \"final_gap_error_m\": " << m.final_gap_error_m << ",\n  \"min_gap_m\": " << m.min_gap_m
+          << ",\n  \"max_v_host_kmh\": " << m.max_v_host_kmh << ",\n  \"final_v_host_kmh\": " << m.final_v_host_kmh
+          << ",\n  \"collision\": " << (m.collision ? 1 : 0) << ",\n  \"deadline_misses\": " << misses
+          << ",\n  \"interrupted\": " << (r.interrupted ? "true" : "false") << "\n}\n";
+        if (!j) throw std::runtime_error("cannot write '" + path + "'");
+    }
+    const double dt = plant->step_seconds();
+    std::vector<double> t(plant->v_host().size());
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i + 1) * dt;
+    auto series_of = [&](const std::string& name, double scale) {
+        plot::series s{name, t, {}};
+        for (std::size_t k = 0; k < plant->signal_names().size(); ++k)
+            if (plant->signal_names()[k] == name)
+                for (const double v : plant->series()[k]) s.y.push_back(v * scale);
+        if (s.y.size() != s.x.size()) s.y.clear(), s.x.clear();
+        return s;
+    };
+    plot::chart v;
+    v.title = "Velocities, " + scenario_.name;
+    v.x = {"time [s]"};
+    v.y = {"speed [km/h]"};
+    plot::series host{"host", t, {}};
+    for (const double x : plant->v_host()) host.y.push_back(3.6 * x);
+    v.series.push_back(host);
+    if (auto lead = series_of("plant.v_lead", 3.6); !lead.y.empty()) {
+        lead.label = "lead";
+        lead.dashed = true;
+        v.series.push_back(lead);
+    }
+    v.markers.push_back({plot::marker::horizontal, 3.6 * plant->config().set_speed, "set speed"});
+    plot::write_svg(v, options_.out_dir + "/velocity.svg");
+    plot::chart g;
+    g.title = "Gap to the lead, " + scenario_.name;
+    g.x = {"time [s]"};
+    g.y = {"gap [m]", 0.0};
+    plot::series gap{"gap", t, plant->gap()};
+    g.series.push_back(gap);
+    plot::series policy{"time-gap policy", t, {}};
+    policy.dashed = true;
+    for (const double x : plant->v_host()) policy.y.push_back(plant->config().standstill + plant->config().time_gap * x);
+    g.series.push_back(policy);
+    plot::write_svg(g, options_.out_dir + "/gap.svg");
 }
 
 } // namespace tte::cosim

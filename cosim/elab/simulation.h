@@ -54,6 +54,7 @@ class simulation {
 
   private:
     void write_reports(const run_report& r) const;
+    void write_plant_outputs(const run_report& r) const;
 
     const scenario& scenario_;
     run_options options_;
@@ -68,6 +69,7 @@ class simulation {
     sc_core::sc_trace_file* vcd_ = nullptr;             // tasks.vcd
     std::vector<std::unique_ptr<rtos::task_trace_vcd>> vcd_tracers_;
     std::unique_ptr<rtos::timing_diagram> timing_;      // timing.svg
+    std::ofstream signals_file_;                        // signals.csv (plant scenarios)
 };
 
 } // namespace tte::cosim

@@ -165,6 +165,7 @@ class scenario_reader {
     std::vector<link_source> link_sources_;            // aligned with s_.network.links
     std::vector<vl_source> vl_sources_;                // aligned with s_.network.virtual_links
     std::set<std::string> rejected_devices_;           // sensors/actuators of the current node with errors
+    std::set<std::string> rejected_nodes_;             // nodes with errors (not in s_.nodes)
 };
 
 // ---------------------------------------------------------------- top level
@@ -1614,6 +1615,7 @@ void scenario_reader::read_node(const located& at, node_config& n) {
                      "a node map { rtos: {...}, tasks: [...] }");
     if (!m.valid()) return;
     const std::size_t errors = d_.count();
+    rejected_nodes_.insert(n.device);   // until it is complete
     if (auto v = m.get("rtos")) read_node_rtos(*v, n);
     if (auto v = m.get("bus")) {
         const map_view bm(d_, *v, {"latency"}, "a map { latency: 100 ns }");
@@ -1652,7 +1654,10 @@ void scenario_reader::read_node(const located& at, node_config& n) {
     if (!ok || d_.count() != errors) return;
     check_node_load(*tasks_at, n);
     check_node_signals(*tasks_at, n);
-    if (d_.count() == errors) s_.nodes.push_back(std::move(n));
+    if (d_.count() == errors) {
+        rejected_nodes_.erase(n.device);
+        s_.nodes.push_back(std::move(n));
+    }
 }
 
 void scenario_reader::read_node_rtos(const located& at, node_config& n) {
@@ -2102,6 +2107,7 @@ void scenario_reader::read_traces(const located& at) {
                     const node_config* node = nullptr;
                     for (const node_config& n : s_.nodes)
                         if (n.device == owner) node = &n;
+                    if (!node && rejected_nodes_.count(owner)) continue;   // its errors are reported
                     if (!node) {
                         d_.error(where, "'" + name + "': no node '" + owner + "' (nodes are keyed by end-system name)");
                         continue;
