@@ -32,6 +32,8 @@ foreach(src IN LISTS test_srcs)
     set(lib scenario)
   elseif(rel MATCHES "^plant/")
     set(lib plant)
+  elseif(rel MATCHES "^cosim/components/")
+    set(lib components plant)   # the closed-loop tests drive the vehicle plant
   else()
     set(lib test_bench)
   endif()
