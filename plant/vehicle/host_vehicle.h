@@ -12,7 +12,9 @@ class host_vehicle {
     virtual void set_commands(double throttle, double brake) = 0;
     virtual void step(double dt_s) = 0;
     virtual double position() const = 0;      // centre of gravity, m (x grows forwards)
-    virtual double speed() const = 0;         // m/s, >= 0 (no reverse gear)
+    // Forward speed of the centre of gravity, m/s. No force drives a car backwards (no
+    // reverse gear); the ODE car's body may still rock back a few cm/s right after a stop.
+    virtual double speed() const = 0;
     // Mean acceleration over the last step, (v_end - v_start) / dt, m/s^2; 0 before the first.
     virtual double acceleration() const = 0;
 };

@@ -9,6 +9,7 @@
 #include <systemc>
 
 #include "plant/wrapper/plant_module.h"
+#include "plant/vehicle/vehicle_pair.h"
 #include "tests/plant/core/counting_plant.h"
 
 namespace tte::plant::test {
@@ -165,6 +166,29 @@ TEST(PlantModule, BadAccessIsAnError) {
     EXPECT_NE(errors[1].find("u: value must be finite"), std::string::npos);
     EXPECT_NE(errors[2].find("no variable with handle 42"), std::string::npos);
     EXPECT_EQ(p.get(counting_plant::u), 0);
+}
+
+TEST(PlantModule, DrivesTheVehiclePairLikeAPlainLoop) {
+    // Throttle written at 200 ms, read at 1 s: the same as stepping by hand (200 steps at
+    // throttle 0, then 800 at 0.5).
+    const auto params = paper_acc_scenario(host_model::longitudinal);
+    vehicle_pair reference(params);
+    for (int k = 0; k < 1000; ++k) {
+        if (k == 200) reference.set(vehicle_pair::throttle, 0.5);
+        reference.step(1e-3);
+    }
+    vehicle_pair car(params);
+    plant_module m("plant", car);
+    double v = 0, gap = 0;
+    run(2 * 1000 * ms, [&] {
+        wait(to_sc(200 * ms));
+        m.set(*m.find("throttle"), 0.5);
+        wait(to_sc(800 * ms));
+        v = m.get(*m.find("v_host"));
+        gap = m.get(*m.find("gap"));
+    });
+    EXPECT_EQ(v, reference.get(vehicle_pair::v_host));
+    EXPECT_EQ(gap, reference.get(vehicle_pair::gap));
 }
 
 TEST(PlantModule, PeriodsShorterThanTheStepAreRejected) {
