@@ -53,13 +53,12 @@ ttesim_library(ttethernet DIRS ttethernet/link ttethernet/port ttethernet/device
                ttethernet/endsystem ttethernet/clock DEPS ttethernet_core)
 ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
 ttesim_library(rtos DIRS rtos DEPS ttethernet)
+# components: the software layer's task bodies (ACC), plain C++.
 ttesim_library(components DIRS cosim/components DEPS)
 ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp components)
 ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces rtos plant)
 # plant: models in plain C++ (Eigen, ODE); only plant/wrapper uses SystemC.
 ttesim_library(plant DIRS plant DEPS PkgConfig::SYSTEMC Eigen3::Eigen PkgConfig::ODE)
-# components: the software layer's task bodies (ACC), plain C++.
-ttesim_library(components DIRS cosim/components)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/app/*.cpp)
 add_executable(ttesim ${app_srcs})

@@ -70,7 +70,6 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
             // GTKWave view of the task states (sc_trace: must be set up before sc_start).
             vcd_ = sc_core::sc_create_vcd_trace_file((options_.out_dir + "/tasks").c_str());
             if (!vcd_) throw std::runtime_error("cannot create '" + options_.out_dir + "/tasks.vcd'");
-            vcd_->set_time_unit(1, sc_core::SC_NS);
             for (std::size_t i = 0; i < top_->nodes().size(); ++i) {
                 vcd_tracers_.push_back(std::make_unique<rtos::task_trace_vcd>(vcd_, top_->nodes().pe(i)));
                 top_->nodes().attach(vcd_tracers_.back().get());
