@@ -167,10 +167,39 @@ delay_report extract_delays(const std::vector<pcap_record>& both) {
 }
 
 delay_report extract_delays_from_files(const std::string& path_a, const std::string& path_b) {
-    if (path_a == path_b) return extract_delays(read_pcap(path_a));
-    const auto a = read_pcap(path_a);
-    const auto b = read_pcap(path_b);
+    const auto first_a = first_record_second(path_a);
+    const auto first_b = path_a == path_b ? first_a : first_record_second(path_b);
+    std::int64_t base = 0;
+    if (first_a && first_b) base = std::min(*first_a, *first_b);
+    else if (first_a || first_b) base = first_a ? *first_a : *first_b;
+    if (path_a == path_b) return extract_delays(read_pcap(path_a, base));
+    const auto a = read_pcap(path_a, base);
+    const auto b = read_pcap(path_b, base);
     return extract_delays(a, b);
+}
+
+delay_report extract_send_delays(const std::vector<pcap_record>& b, std::int64_t base_seconds) {
+    delay_report rep;
+    rep.records_b = b.size();
+    builder bld;
+    // The capture instant in ps modulo 2^64 on the sender's scale: unsigned arithmetic wraps.
+    const std::uint64_t base_ps = static_cast<std::uint64_t>(base_seconds) * static_cast<std::uint64_t>(ps_per_s);
+    for (const auto& r : b) {
+        record_key k;
+        const auto d = decode_frame(r.bytes.data(), r.bytes.size());
+        if (!key_of(r, k) || k.foreign || !d) {
+            ++rep.skipped;
+            continue;
+        }
+        const std::uint64_t at = base_ps + static_cast<std::uint64_t>(r.timestamp);
+        bld.add(k, static_cast<ps_t>(at - static_cast<std::uint64_t>(d->created)));
+    }
+    return bld.finish(std::move(rep));
+}
+
+delay_report extract_send_delays_from_file(const std::string& path) {
+    const std::int64_t base = first_record_second(path).value_or(0);
+    return extract_send_delays(read_pcap(path, base), base);
 }
 
 namespace {

@@ -57,7 +57,20 @@ delay_report extract_delays(const std::vector<pcap_record>& a, const std::vector
 delay_report extract_delays(const std::vector<pcap_record>& both);
 // Reads the files (read_pcap: std::runtime_error naming the file when it is unreadable,
 // truncated or not Ethernet). a == b (same path) means one capture holding both directions.
+// Both files are read against one time base (the earlier first record's second), so
+// wall-clock captures (seconds since 1970) work as well as simulator captures.
 delay_report extract_delays_from_files(const std::string& path_a, const std::string& path_b);
+
+// Send-stamp delays: for every frame with the ttesim header, capture time − `created` (the
+// sender's clock when it produced the frame, written into the header), with no second
+// capture. Used where the send side cannot be captured at the right place, e.g. a Linux
+// host, whose transmit tap sits after the qdisc (validation/measured/README.md). `created`
+// is 64-bit ps, too small for ps since 1970: senders on a wall clock write it modulo 2^64,
+// and the difference is taken modulo 2^64 — exact for any delay below 2^63 ps. base_seconds
+// is the time base of the records (read_pcap). The report counts the frames in records_b;
+// records without the header count as skipped.
+delay_report extract_send_delays(const std::vector<pcap_record>& b, std::int64_t base_seconds);
+delay_report extract_send_delays_from_file(const std::string& path);
 
 // Fixed-width table, times in µs with 6 decimals (exact ps), one line per flow.
 void print_delay_table(const delay_report& r, std::ostream& out);

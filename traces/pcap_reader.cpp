@@ -2,6 +2,7 @@
 
 #include <pcap/pcap.h>
 
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -31,14 +32,31 @@ pcap_handle open_capture(const std::string& path) {
     return p;
 }
 
-ps_t to_ps(const timeval& ts) {
+// Whole seconds that still fit in a ps_t with room for the sub-second part (~106 days).
+constexpr std::int64_t max_offset_seconds = std::numeric_limits<ps_t>::max() / ps_per_s - 1;
+
+ps_t to_ps(const timeval& ts, std::int64_t base_seconds, const std::string& path) {
+    const std::int64_t sec = static_cast<std::int64_t>(ts.tv_sec) - base_seconds;
+    if (sec > max_offset_seconds || sec < -max_offset_seconds)
+        fail(path, "timestamp " + std::to_string(ts.tv_sec) + " s is more than 106 days from the time base " +
+                       std::to_string(base_seconds) + " s (picoseconds would overflow)");
     // With nanosecond precision tv_usec holds nanoseconds.
-    return static_cast<ps_t>(ts.tv_sec) * ps_per_s + static_cast<ps_t>(ts.tv_usec) * ps_per_ns;
+    return sec * ps_per_s + static_cast<ps_t>(ts.tv_usec) * ps_per_ns;
 }
 
 } // namespace
 
-std::vector<pcap_record> read_pcap(const std::string& path) {
+std::optional<std::int64_t> first_record_second(const std::string& path) {
+    const pcap_handle p = open_capture(path);
+    pcap_pkthdr* h = nullptr;
+    const u_char* data = nullptr;
+    const int rc = pcap_next_ex(p.get(), &h, &data);
+    if (rc == PCAP_ERROR_BREAK) return std::nullopt;
+    if (rc != 1) fail(path, pcap_geterr(p.get()));
+    return static_cast<std::int64_t>(h->ts.tv_sec);
+}
+
+std::vector<pcap_record> read_pcap(const std::string& path, std::int64_t base_seconds) {
     const pcap_handle p = open_capture(path);
     std::vector<pcap_record> out;
     for (;;) {
@@ -50,7 +68,7 @@ std::vector<pcap_record> read_pcap(const std::string& path) {
         // tried to read 64 captured bytes, only got 10".
         if (rc != 1) fail(path, pcap_geterr(p.get()));
         pcap_record r;
-        r.timestamp = to_ps(h->ts);
+        r.timestamp = to_ps(h->ts, base_seconds, path);
         r.original_length = h->len;
         r.bytes.assign(data, data + h->caplen);
         out.push_back(std::move(r));

@@ -2,6 +2,7 @@
 // Reads an Ethernet capture (pcap or pcapng, any timestamp precision) back into memory, for
 // tests and validation: timestamps become integer picoseconds (exact for ns and µs files).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,14 +11,19 @@
 namespace tte::traces {
 
 struct pcap_record {
-    ps_t timestamp = 0;                 // ps since the epoch of the file
+    ps_t timestamp = 0;                 // ps since the time base (read_pcap's base_seconds)
     std::uint32_t original_length = 0;  // length on the wire (== bytes.size() unless snapped)
     std::vector<std::uint8_t> bytes;    // the captured bytes
 };
 
+// Timestamps are ps since `base_seconds` (seconds of the file's clock): 64-bit ps span only
+// ±106 days, so a wall-clock capture (tcpdump, dumpcap: seconds since 1970) needs a base near
+// its first record — first_record_second() — while simulator captures start at 0.
 // Throws std::runtime_error naming the file when it is missing or unreadable, is not a
-// capture file, is truncated (also in the middle of a record), or its link type is not
-// Ethernet (DLT_EN10MB).
-std::vector<pcap_record> read_pcap(const std::string& path);
+// capture file, is truncated (also in the middle of a record), its link type is not
+// Ethernet (DLT_EN10MB), or a timestamp lies more than 106 days from the base.
+std::vector<pcap_record> read_pcap(const std::string& path, std::int64_t base_seconds = 0);
+// The seconds field of the first record (nullopt for an empty capture); same errors as read_pcap.
+std::optional<std::int64_t> first_record_second(const std::string& path);
 
 } // namespace tte::traces

@@ -102,16 +102,20 @@ int cmd_delays(const std::vector<std::string>& args) {
     po::options_description opts("Options of 'ttesim delays A.pcap [B.pcap]'");
     opts.add_options()
         ("help,h", "show this help")
-        ("csv", po::value<std::string>(), "also write the table as CSV to this file");
+        ("csv", po::value<std::string>(), "also write the table as CSV to this file")
+        ("from-send-stamp", "one capture: delay = capture time - the sender's stamp in the ttesim header");
     const po::variables_map vm = parse_command(args, opts);
     if (vm.count("help")) {
         std::cout << "Usage: ttesim delays A.pcap B.pcap [--csv FILE]\n"
-                     "       ttesim delays BOTH.pcap [--csv FILE]\n\n"
+                     "       ttesim delays BOTH.pcap [--csv FILE]\n"
+                     "       ttesim delays B.pcap --from-send-stamp [--csv FILE]\n\n"
                      "Matches every frame captured at A with the same frame captured at B and prints the\n"
                      "end-to-end delay (B - A) per VL: count, min, mean, max, jitter, unmatched frames.\n"
                      "Frames with the ttesim header match by (class, VL/CT-ID, sequence number); other frames\n"
                      "(from any tool, e.g. tcpdump) by a hash of their content, grouped by destination MAC.\n"
                      "With one capture holding both directions, successive sightings of a frame are paired.\n"
+                     "--from-send-stamp: the delay of each frame of one capture from the instant its sender\n"
+                     "stamped into the ttesim header ('created', ps modulo 2^64 on the capture's clock).\n"
                      "Exit code 2 if a file is missing, truncated or not an Ethernet capture.\n\n"
                   << opts;
         return exit_ok;
@@ -121,9 +125,15 @@ int cmd_delays(const std::vector<std::string>& args) {
         std::cerr << "ttesim delays: expected one or two capture files (see ttesim delays --help)\n";
         return exit_bad_input;
     }
+    const bool send_stamp = vm.count("from-send-stamp") > 0;
+    if (send_stamp && files.size() != 1) {
+        std::cerr << "ttesim delays: --from-send-stamp takes exactly one capture file\n";
+        return exit_bad_input;
+    }
     traces::delay_report rep;
     try {
-        rep = traces::extract_delays_from_files(files[0], files.size() == 2 ? files[1] : files[0]);
+        rep = send_stamp ? traces::extract_send_delays_from_file(files[0])
+                         : traces::extract_delays_from_files(files[0], files.size() == 2 ? files[1] : files[0]);
     } catch (const std::runtime_error& e) {
         std::cerr << "ttesim delays: " << e.what() << "\n";
         return exit_bad_input;
