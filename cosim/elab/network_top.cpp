@@ -195,6 +195,7 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
         plans[i].es.tt_dispatch_states = sync.tt_dispatch_states;
         plans[i].es.ct = s.network.ct;
         plans[i].es.seed = s.seed;
+        plans[i].es.host_latency = devs[i].host_latency;
         plans[i].sw.ct = s.network.ct;
         plans[i].sw.technology_latency = devs[i].technology_latency;
         plans[i].sw.learning = devs[i].forwarding == be_forwarding::learning;

@@ -90,6 +90,7 @@ class scenario_reader {
     void read_network_settings(const map_view& m);
     void read_devices(const located& at);
     void read_device(const located& at, std::size_t index);
+    void read_software_latency(const located& at, software_latency& out);
     void read_links(const located& at);
     void read_link(const located& at);
     void read_link_ends(const located& at, link_config& l);
@@ -275,7 +276,7 @@ const std::vector<std::string> sync_role_names{"SM", "CM", "SC"};
 void scenario_reader::read_device(const located& at, std::size_t index) {
     const map_view m(d_, at,
                      {"name", "kind", "mac", "latency", "policy", "margin", "forwarding", "be_queue", "rc_queue", "sync",
-                      "drift", "power_on"},
+                      "drift", "power_on", "software_latency"},
                      "a device map, e.g. { name: node1, kind: end_system }");
     if (!m.valid()) return;
     const network_config& n = s_.network;
@@ -321,6 +322,12 @@ void scenario_reader::read_device(const located& at, std::size_t index) {
     for (const char* key : {"latency", "forwarding"})
         if (auto v = m.get(key); v && is_es)
             d_.error(v->key_pos, v->path, std::string("'") + key + "' applies to switches only");
+    if (auto v = m.get("software_latency")) {
+        if (is_switch)
+            d_.error(v->key_pos, v->path,
+                     "'software_latency' applies to end systems only (a switch has 'latency', its technology latency)");
+        else read_software_latency(*v, dv.host_latency);
+    }
     if (auto v = m.get("latency"); v && is_switch)
         if (auto t = detail::read_time(d_, *v)) dv.technology_latency = *t;
     if (auto v = m.get("forwarding"); v && is_switch)
@@ -362,6 +369,66 @@ void scenario_reader::read_device(const located& at, std::size_t index) {
         if (sync_at) sync_role_at_.emplace(dv.name, *sync_at);
         s_.network.devices.push_back(std::move(dv));
     }
+}
+
+// `software_latency: { base, per_byte, steps: [{ above, add }], classes }` of an end system
+// (ttethernet/core/software_latency.h). Steps must be given in increasing `above`, so that a
+// profile reads as a table; an unusable profile is left out whole (no partial profile).
+void scenario_reader::read_software_latency(const located& at, software_latency& out) {
+    const map_view m(d_, at, {"base", "per_byte", "steps", "classes"},
+                     "a map, e.g. { base: 40 us, per_byte: 0 ns, steps: [{ above: 123 B, add: 90 us }] }");
+    if (!m.valid()) return;
+    const std::size_t errors = d_.count();
+    software_latency p;
+    if (auto v = m.get("base"))
+        if (auto t = detail::read_time(d_, *v)) p.base = *t;
+    // A time per byte ("80 ns" means 80 ns more for each byte of the frame).
+    if (auto v = m.get("per_byte"))
+        if (auto t = detail::read_time(d_, *v)) p.per_byte = *t;
+    if (auto v = m.get("steps"))
+        if (auto items = detail::read_list(d_, *v, "a list of steps, e.g. [{ above: 123 B, add: 90 us }]"))
+            for (const located& item : *items) {
+                const map_view sm(d_, item, {"above", "add"}, "a step map, e.g. { above: 123 B, add: 90 us }");
+                if (!sm.valid()) continue;
+                software_latency::step st;
+                bool ok = true;
+                if (auto a = sm.require("above")) {
+                    if (auto n = detail::read_size(d_, *a)) {
+                        if (*n >= max_frame_bytes) {
+                            d_.error(*a, "a step above " + std::to_string(*n) + " B never applies (frames are at most " +
+                                             std::to_string(max_frame_bytes) + " B)");
+                            ok = false;
+                        } else if (!p.steps.empty() && *n <= p.steps.back().above) {
+                            d_.error(*a, "steps must be in increasing 'above' order: " + std::to_string(*n) +
+                                             " B after " + std::to_string(p.steps.back().above) + " B");
+                            ok = false;
+                        } else {
+                            st.above = static_cast<std::uint32_t>(*n);
+                        }
+                    } else ok = false;
+                } else ok = false;
+                if (auto a = sm.require("add")) {
+                    if (auto t = detail::read_time(d_, *a)) st.add = *t;
+                    else ok = false;
+                } else ok = false;
+                if (ok) p.steps.push_back(st);
+            }
+    if (auto v = m.get("classes")) {
+        p.classes = {false, false, false};
+        if (auto names = detail::read_names(d_, *v)) {
+            if (names->empty()) d_.error(*v, "'classes' needs at least one of TT, RC, BE");
+            for (const auto& [name, where] : *names) {
+                const std::vector<std::string> cls{"TT", "RC", "BE"};
+                const auto i = std::find(cls.begin(), cls.end(), name) - cls.begin();
+                if (i == static_cast<long>(cls.size()))
+                    d_.error(where, "unknown traffic class '" + name + "' (expected TT, RC or BE)");
+                else if (p.classes[static_cast<std::size_t>(i)])
+                    d_.error(where, "traffic class '" + name + "' listed twice");
+                else p.classes[static_cast<std::size_t>(i)] = true;
+            }
+        }
+    }
+    if (d_.count() == errors) out = p;
 }
 
 // ---------------------------------------------------------------- links

@@ -10,6 +10,7 @@
 
 #include "ttethernet/core/frame.h"
 #include "ttethernet/core/mac.h"
+#include "ttethernet/core/software_latency.h"
 #include "ttethernet/core/time.h"
 #include "ttethernet/sync/sync_types.h"
 
@@ -43,6 +44,10 @@ struct device_config {
     // one drawn from network.clock.
     std::optional<double> drift_ppm;
     ps_t power_on = 0;                    // `power_on: 20 ms`: the device starts late
+    // End systems: the host stack's software latency (`software_latency: { base: 40 us,
+    // per_byte: 0 ns, steps: [{ above: 123 B, add: 90 us }], classes: [RC, BE] }`), none by
+    // default; see ttethernet/core/software_latency.h.
+    software_latency host_latency;
     source_pos pos;
 };
 

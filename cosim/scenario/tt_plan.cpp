@@ -67,7 +67,11 @@ tt_vl_plan plan_vl(const scenario& s, const virtual_link_config& vl) {
     p.size = vl.size;
 
     const auto children = route_tree(vl);
-    std::map<std::string, ps_t> send_at{{vl.from, vl.offset}};
+    // A host stack on the TT path (software_latency with TT) hands the frame to the controller
+    // latency(size) after the dispatch: the source's transmission is planned then.
+    const device_config* src = s.find_device(vl.from);
+    const ps_t host = src ? src->host_latency.delay(traffic_class::tt, vl.size) : 0;
+    std::map<std::string, ps_t> send_at{{vl.from, vl.offset + host}};
     std::vector<std::string> queue{vl.from};
     std::set<std::string> expanded;
     for (std::size_t qi = 0; qi < queue.size(); ++qi) {

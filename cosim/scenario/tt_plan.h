@@ -37,7 +37,8 @@ struct tt_vl_plan {
 ps_t egress_allowance(egress_policy policy, std::uint64_t rate_bps);
 
 // Plans every TT VL of `s` along s.network.virtual_links[].routes:
-//  - the source sends at vl.offset;
+//  - the source sends at vl.offset, plus its host's software latency for the frame size
+//    when that applies to TT (device_config::host_latency);
 //  - hop u->v: arrival = send(u) + frame_wire_time(size, rate) + propagation;
 //  - window at v = vl.schedule[v].window if given, else
 //    [arrival - precision, arrival + precision + egress_allowance(policy(u), rate)];

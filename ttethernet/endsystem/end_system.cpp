@@ -96,6 +96,34 @@ ps_t end_system::draw_gap(std::size_t flow) {
     return be_rng_[flow].uniform(f.interval_min, f.interval_max);
 }
 
+void end_system::hand_over(kind k, std::uint32_t index, frame_ref f, ps_t local_time) {
+    const ps_t wait = params_.host_latency.delay(f->cls, f->size);
+    if (wait > 0) return at_local(local_time + wait, {k, index, std::move(f), 0});
+    switch (k) {
+    case tt_handover: return send_tt(index, std::move(f));
+    case rc_handover: return queue_rc(index, std::move(f));
+    default: return queue_be(index, std::move(f));
+    }
+}
+
+void end_system::send_tt(std::uint32_t index, frame_ref f) {
+    const es_tt_send& vl = params_.tt_send[index];
+    // Checked when the frame reaches the controller: the state may change during the host's
+    // software latency.
+    if (role() && !tt_allowed(role()->state())) drop(vl.port, *f, drop_reason::not_synchronised);
+    else port(vl.port).send_tt(std::move(f));
+}
+
+void end_system::queue_rc(std::uint32_t index, frame_ref f) {
+    const es_rc_send& vl = params_.rc_send[index];
+    if (!port(vl.port).enqueue_rc(rc_queue_[index], f)) drop(vl.port, *f, drop_reason::queue_full);
+}
+
+void end_system::queue_be(std::uint32_t index, frame_ref f) {
+    const es_be_flow& fl = params_.be_flows[index];
+    if (!port(fl.port).enqueue_be(f)) drop(fl.port, *f, drop_reason::queue_full);
+}
+
 void end_system::on_action(ps_t local_time, action& a) {
     switch (a.kind) {
     case tt_dispatch: {
@@ -103,8 +131,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         const es_tt_send& vl = params_.tt_send[a.index];
         frame_ref f = make_frame(traffic_class::tt, vl.id, tt_seq_[a.index]++, vl.size);
         fill_payload(*f);
-        if (role() && !tt_allowed(role()->state())) drop(vl.port, *f, drop_reason::not_synchronised);
-        else port(vl.port).send_tt(std::move(f));
+        hand_over(tt_handover, a.index, std::move(f), local_time);
         at_local(local_time + vl.period, {tt_dispatch, a.index, {}, tt_epoch_});
         break;
     }
@@ -112,7 +139,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         const es_rc_send& vl = params_.rc_send[a.index];
         frame_ref f = make_frame(traffic_class::rc, vl.id, rc_seq_[a.index]++, vl.size);
         fill_payload(*f);
-        if (!port(vl.port).enqueue_rc(rc_queue_[a.index], f)) drop(vl.port, *f, drop_reason::queue_full);
+        hand_over(rc_handover, a.index, std::move(f), local_time);
         at_local(local_time + vl.interval, {rc_produce, a.index, {}, 0});
         break;
     }
@@ -120,10 +147,13 @@ void end_system::on_action(ps_t local_time, action& a) {
         const es_be_flow& fl = params_.be_flows[a.index];
         frame_ref f = make_frame(traffic_class::be, fl.flow, be_seq_[a.index]++, fl.size);
         f->dst = fl.dst;
-        if (!port(fl.port).enqueue_be(f)) drop(fl.port, *f, drop_reason::queue_full);
+        hand_over(be_handover, a.index, std::move(f), local_time);
         at_local(local_time + draw_gap(a.index), {be_produce, a.index, {}, 0});
         break;
     }
+    case tt_handover: send_tt(a.index, std::move(a.frame)); break;
+    case rc_handover: queue_rc(a.index, std::move(a.frame)); break;
+    case be_handover: queue_be(a.index, std::move(a.frame)); break;
     }
 }
 

@@ -9,6 +9,10 @@
 // (one frame per period), RC frames against the policing gap BAG - jitter, BE frames
 // against the own MAC address; accepted frames are delivered to the host (observer).
 //
+// Host software latency (software_latency.h): frames of the classes the profile names reach
+// the port latency(size) after the host handed them over (frame.created); the TT dispatch
+// and the RC/BE production times stay where the configuration puts them.
+//
 // Application data: with a host (set_host), TT and RC frames carry the host's current
 // payload of their VL (host_if::payload_for, at most the room of the frame and 64 B), and
 // accepted TT/RC frames are handed to the host (host_if::delivered). Without a host, frames
@@ -17,6 +21,7 @@
 #include <vector>
 
 #include "ttethernet/core/random.h"
+#include "ttethernet/core/software_latency.h"
 #include "ttethernet/device/tte_device.h"
 #include "ttethernet/schedule/acceptance.h"
 #include "ttethernet/endsystem/host_if.h"
@@ -70,6 +75,7 @@ struct end_system_params {
     // With a synchronisation role, TT frames are dispatched only in these states (as6802.md
     // §10 leaves it open; default SYNC and STABLE). Without a role, always.
     std::vector<sync_state> tt_dispatch_states{sync_state::sync, sync_state::stable};
+    software_latency host_latency;   // none by default
 };
 
 class end_system : public tte_device {
@@ -82,7 +88,7 @@ class end_system : public tte_device {
     void set_host(host_if* h) { host_ = h; }
 
   private:
-    enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce };
+    enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce, tt_handover, rc_handover, be_handover };
     void on_powered_on() override;
     void on_sync_state(sync_state from, sync_state to) override;
     void on_action(ps_t local_time, action& a) override;
@@ -93,6 +99,11 @@ class end_system : public tte_device {
     ps_t draw_gap(std::size_t flow);
     void fill_payload(frame& f);
     void deliver(const frame& f, ps_t last_bit);
+    // The controller takes the frame from the host: now, or after the host's software latency.
+    void hand_over(kind k, std::uint32_t index, frame_ref f, ps_t local_time);
+    void send_tt(std::uint32_t index, frame_ref f);
+    void queue_rc(std::uint32_t index, frame_ref f);
+    void queue_be(std::uint32_t index, frame_ref f);
 
     end_system_params params_;
     host_if* host_ = nullptr;
