@@ -50,5 +50,12 @@ file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/app/*.cpp
 add_executable(ttesim ${app_srcs})
 target_link_libraries(ttesim PRIVATE cosim Boost::program_options)
 
+# Test-only: ttesim whose egress ports forget the inter-frame gap (egress_port.cpp), built for
+# tests/e2e/validate_test.cpp only. Its own egress_port object comes before the libraries, so
+# the linker never takes the archive's.
+add_executable(ttesim-mutant-no-ifg EXCLUDE_FROM_ALL ${app_srcs} ttethernet/port/egress_port.cpp)
+target_compile_definitions(ttesim-mutant-no-ifg PRIVATE TTESIM_MUTANT_NO_IFG)
+target_link_libraries(ttesim-mutant-no-ifg PRIVATE cosim Boost::program_options)
+
 enable_testing()
 add_subdirectory(tests)

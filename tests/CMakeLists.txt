@@ -39,3 +39,8 @@ foreach(src IN LISTS test_srcs)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The IFG mutation test runs a ttesim built with a broken port (CMakeLists.txt).
+if(TARGET e2e_validate_test)
+  add_dependencies(e2e_validate_test ttesim-mutant-no-ifg)
+endif()

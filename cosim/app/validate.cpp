@@ -54,11 +54,11 @@ enum class check_kind { equal, at_most };
 
 struct test_case {
     std::string name;
-    std::string measure;          // latency | pcap_delay
+    std::string measure;          // latency | pcap_delay | send_stamp
     traffic_class cls = traffic_class::tt;
     std::uint16_t vl = 0;
     std::string destination;      // latency: destination device
-    std::string from, to;         // pcap_delay: capture points
+    std::string from, to;         // pcap_delay: capture points; send_stamp: `to` only
     std::string stat;             // min | mean | max | jitter | count
     bool is_count = false;
     long double expected = 0;     // ps, or a count
@@ -135,8 +135,8 @@ suite load_suite(const std::string& name, const std::string& dir, std::vector<ru
         test_case t;
         t.name = required(c, "name", file);
         t.measure = required(c, "measure", file);
-        if (t.measure != "latency" && t.measure != "pcap_delay")
-            throw bad_suite(at(c, file) + "measure must be latency or pcap_delay");
+        if (t.measure != "latency" && t.measure != "pcap_delay" && t.measure != "send_stamp")
+            throw bad_suite(at(c, file) + "measure must be latency, pcap_delay or send_stamp");
         t.cls = class_of(required(c, "class", file), c, file);
         const auto vl = cosim::parse_integer(required(c, "vl", file));
         if (!vl || *vl > 0xffff) throw bad_suite(at(c["vl"], file) + "vl: not a 16-bit integer");
@@ -162,10 +162,13 @@ suite load_suite(const std::string& name, const std::string& dir, std::vector<ru
         if (t.measure == "latency") {
             t.destination = required(c, "destination", file);
             r.sets.push_back("traces.pcap=[]");   // latency.csv is all we need
-        } else {
+        } else if (t.measure == "pcap_delay") {
             t.from = required(c, "from", file);
             t.to = required(c, "to", file);
             r.sets.push_back("traces.pcap=[" + t.from + ", " + t.to + "]");
+        } else {
+            t.to = required(c, "to", file);
+            r.sets.push_back("traces.pcap=[" + t.to + "]");
         }
         t.run = add_run(runs, index, r);
         if (c["minus"]) {
@@ -261,12 +264,15 @@ bool measure(const test_case& t, const run_spec& r, long double& value, std::str
             return false;
         }
     } else {
+        // pcap_delay: B - A per frame; send_stamp: capture time at `to` - the frame's `created`.
         const auto rep =
-            traces::extract_delays_from_files(r.dir + "/" + t.from + ".pcap", r.dir + "/" + t.to + ".pcap");
+            t.measure == "send_stamp"
+                ? traces::extract_send_delays_from_file(r.dir + "/" + t.to + ".pcap")
+                : traces::extract_delays_from_files(r.dir + "/" + t.from + ".pcap", r.dir + "/" + t.to + ".pcap");
         const auto* f = rep.find(t.cls, t.vl);
         if (!f || f->count == 0) {
-            why = std::string("no matched ") + to_string(t.cls) + " " + std::to_string(t.vl) + " frames between " +
-                  t.from + " and " + t.to;
+            why = std::string("no matched ") + to_string(t.cls) + " " + std::to_string(t.vl) + " frames " +
+                  (t.measure == "send_stamp" ? "at " + t.to : "between " + t.from + " and " + t.to);
             return false;
         }
         count = f->count;

@@ -6,6 +6,20 @@
 
 namespace tte {
 
+namespace {
+// How long a frame occupies the transmitter: the frame, then the inter-frame gap.
+// TTESIM_MUTANT_NO_IFG is defined only for the test-only target ttesim-mutant-no-ifg
+// (tests/e2e/validate_test.cpp): a port that forgets the gap, to show that the validation
+// suites catch a broken timing rule. Compile time only: a normal build has no hook.
+constexpr ps_t transmitter_busy(std::uint32_t frame_bytes, std::uint64_t rate_bps) {
+#ifdef TTESIM_MUTANT_NO_IFG
+    return frame_wire_time(frame_bytes, rate_bps);
+#else
+    return frame_slot_time(frame_bytes, rate_bps);
+#endif
+}
+} // namespace
+
 const char* to_string(integration_policy p) {
     switch (p) {
     case integration_policy::timely_block: return "timely_block";
@@ -133,7 +147,7 @@ void egress_port::try_start() {
     const ps_t gap_end = free_until(now, resume);
     const ps_t margin = params_.timely_block_margin;
     auto fits = [&](const frame_ref& f) {
-        return gap_end == never || now + frame_slot_time(f->size, params_.rate_bps) + margin <= gap_end;
+        return gap_end == never || now + transmitter_busy(f->size, params_.rate_bps) + margin <= gap_end;
     };
     ps_t wake = never;
     bool blocked = false;
@@ -220,7 +234,7 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
     current_rc_ = rc_index;
     current_first_ = now;
     current_last_bit_ = now + wire;
-    busy_until_ = now + frame_slot_time(f->size, params_.rate_bps);
+    busy_until_ = now + transmitter_busy(f->size, params_.rate_bps);
     if (from == source::rc) {
         rc_queue& q = rc_[static_cast<std::size_t>(rc_index)];
         q.last_start_before = q.last_start;
