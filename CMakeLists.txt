@@ -57,5 +57,12 @@ add_executable(ttesim-mutant-no-ifg EXCLUDE_FROM_ALL ${app_srcs} ttethernet/port
 target_compile_definitions(ttesim-mutant-no-ifg PRIVATE TTESIM_MUTANT_NO_IFG)
 target_link_libraries(ttesim-mutant-no-ifg PRIVATE cosim Boost::program_options)
 
+# The live tools of the measured suite (validation/measured/README.md), next to ttesim.
+foreach(tool tt_sender be_flooder capture)
+  string(REPLACE "_" "-" exe "ttesim-${tool}")
+  add_executable(${exe} validation/measured/tools/${tool}.cpp validation/measured/tools/raw_link.cpp)
+  target_link_libraries(${exe} PRIVATE scenario ttethernet_core Boost::program_options PkgConfig::PCAP)
+endforeach()
+
 enable_testing()
 add_subdirectory(tests)

@@ -1,6 +1,7 @@
 #include "traces/delay_extractor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -86,6 +87,7 @@ struct builder {
         if (f.count == 0 || delay > f.max) f.max = delay;
         f.sum += delay;
         ++f.count;
+        f.samples.push_back(delay);
     }
     delay_report finish(delay_report r) {
         for (auto& [id, f] : flows) r.flows.push_back(f);
@@ -94,6 +96,15 @@ struct builder {
 };
 
 } // namespace
+
+ps_t delay_flow::quantile(double q) const {
+    if (samples.empty()) return 0;
+    std::vector<ps_t> s = samples;
+    const double rank = std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(s.size()));
+    const std::size_t k = rank < 1 ? 0 : static_cast<std::size_t>(rank) - 1;
+    std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(k), s.end());
+    return s[k];
+}
 
 std::string delay_flow::name() const {
     if (foreign) return "foreign " + dst.to_string();

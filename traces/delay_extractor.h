@@ -39,9 +39,13 @@ struct delay_flow {
     __int128 sum = 0;                // of the delays, ps
     std::uint64_t unmatched_a = 0;   // records of A with no counterpart in B
     std::uint64_t unmatched_b = 0;   // records of B with no counterpart in A
+    std::vector<ps_t> samples;       // every matched delay, in the order B saw the frames
 
     ps_t jitter() const { return max - min; }
     long double mean_ps() const { return count ? static_cast<long double>(sum) / count : 0.0L; }
+    // The q-quantile (0..1) of the samples: the smallest sample with at least q x count
+    // samples <= it (nearest rank); 0 without samples.
+    ps_t quantile(double q) const;
     std::string name() const;        // "TT 100", "BE 3", "foreign 01-00-5e-00-00-01"
 };
 

@@ -1,5 +1,6 @@
 // ttesim validate: see validate.h and validation/README.md.
 #include "cosim/app/validate.h"
+#include "cosim/app/measured_suite.h"
 
 #include <sys/wait.h>
 #include <fcntl.h>
@@ -378,9 +379,21 @@ int cmd_validate(const std::vector<std::string>& args, const char* argv0) {
     std::vector<run_spec> runs;
     std::map<std::string, std::size_t> index;
     std::vector<suite> suites;
+    std::vector<std::string> measured;   // live suites (measured_suite.h), run after the others
     try {
-        for (const auto& n : names) suites.push_back(load_suite(n, (fs::path(root) / n).string(), runs, index));
+        for (const auto& n : names) {
+            const std::string dir = (fs::path(root) / n).string();
+            if (is_measured_suite(dir)) {
+                check_measured_suite(dir);
+                measured.push_back(n);
+            } else {
+                suites.push_back(load_suite(n, dir, runs, index));
+            }
+        }
     } catch (const bad_suite& e) {
+        std::cerr << "ttesim validate: " << e.what() << "\n";
+        return exit_bad_input;
+    } catch (const std::invalid_argument& e) {
         std::cerr << "ttesim validate: " << e.what() << "\n";
         return exit_bad_input;
     }
@@ -437,6 +450,11 @@ int cmd_validate(const std::vector<std::string>& args, const char* argv0) {
         }
         std::cout << "  " << passed << "/" << s.cases.size() << " passed\n\n";
         md << "\n" << passed << " of " << s.cases.size() << " cases pass.\n\n";
+    }
+    for (const auto& n : measured) {
+        const measured_outcome mo = run_measured_suite(n, (fs::path(root) / n).string(), out, self, std::cout);
+        md << mo.markdown;
+        all_ok = all_ok && mo.status != suite_status::failed;
     }
     md << (all_ok ? "All cases pass.\n" : "Some cases FAIL.\n");
     const std::string report = out + "/report.md";

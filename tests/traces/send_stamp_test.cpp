@@ -154,3 +154,21 @@ TEST(SendStamps, ForeignFramesAreSkipped) {
 
 } // namespace
 } // namespace tte
+
+namespace tte {
+namespace {
+
+TEST(DelayFlow, QuantileIsTheNearestRank) {
+    traces::delay_flow f;
+    EXPECT_EQ(f.quantile(0.99), 0);
+    // 1..100 in scrambled order: the 99th percentile by nearest rank is the 99th value.
+    for (int i = 0; i < 100; ++i) f.samples.push_back((i * 37) % 100 + 1);
+    EXPECT_EQ(f.quantile(0.99), 99);
+    EXPECT_EQ(f.quantile(0.5), 50);
+    EXPECT_EQ(f.quantile(1.0), 100);
+    EXPECT_EQ(f.quantile(0.0), 1);
+    EXPECT_EQ(f.quantile(0.001), 1);   // ceil(0.1) = rank 1
+}
+
+} // namespace
+} // namespace tte
