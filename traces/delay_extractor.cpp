@@ -1,6 +1,7 @@
 #include "traces/delay_extractor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -86,6 +87,7 @@ struct builder {
         if (f.count == 0 || delay > f.max) f.max = delay;
         f.sum += delay;
         ++f.count;
+        f.samples.push_back(delay);
     }
     delay_report finish(delay_report r) {
         for (auto& [id, f] : flows) r.flows.push_back(f);
@@ -94,6 +96,15 @@ struct builder {
 };
 
 } // namespace
+
+ps_t delay_flow::quantile(double q) const {
+    if (samples.empty()) return 0;
+    std::vector<ps_t> s = samples;
+    const double rank = std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(s.size()));
+    const std::size_t k = rank < 1 ? 0 : static_cast<std::size_t>(rank) - 1;
+    std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(k), s.end());
+    return s[k];
+}
 
 std::string delay_flow::name() const {
     if (foreign) return "foreign " + dst.to_string();
@@ -167,10 +178,39 @@ delay_report extract_delays(const std::vector<pcap_record>& both) {
 }
 
 delay_report extract_delays_from_files(const std::string& path_a, const std::string& path_b) {
-    if (path_a == path_b) return extract_delays(read_pcap(path_a));
-    const auto a = read_pcap(path_a);
-    const auto b = read_pcap(path_b);
+    const auto first_a = first_record_second(path_a);
+    const auto first_b = path_a == path_b ? first_a : first_record_second(path_b);
+    std::int64_t base = 0;
+    if (first_a && first_b) base = std::min(*first_a, *first_b);
+    else if (first_a || first_b) base = first_a ? *first_a : *first_b;
+    if (path_a == path_b) return extract_delays(read_pcap(path_a, base));
+    const auto a = read_pcap(path_a, base);
+    const auto b = read_pcap(path_b, base);
     return extract_delays(a, b);
+}
+
+delay_report extract_send_delays(const std::vector<pcap_record>& b, std::int64_t base_seconds) {
+    delay_report rep;
+    rep.records_b = b.size();
+    builder bld;
+    // The capture instant in ps modulo 2^64 on the sender's scale: unsigned arithmetic wraps.
+    const std::uint64_t base_ps = static_cast<std::uint64_t>(base_seconds) * static_cast<std::uint64_t>(ps_per_s);
+    for (const auto& r : b) {
+        record_key k;
+        const auto d = decode_frame(r.bytes.data(), r.bytes.size());
+        if (!key_of(r, k) || k.foreign || !d) {
+            ++rep.skipped;
+            continue;
+        }
+        const std::uint64_t at = base_ps + static_cast<std::uint64_t>(r.timestamp);
+        bld.add(k, static_cast<ps_t>(at - static_cast<std::uint64_t>(d->created)));
+    }
+    return bld.finish(std::move(rep));
+}
+
+delay_report extract_send_delays_from_file(const std::string& path) {
+    const std::int64_t base = first_record_second(path).value_or(0);
+    return extract_send_delays(read_pcap(path, base), base);
 }
 
 namespace {

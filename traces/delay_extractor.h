@@ -39,9 +39,13 @@ struct delay_flow {
     __int128 sum = 0;                // of the delays, ps
     std::uint64_t unmatched_a = 0;   // records of A with no counterpart in B
     std::uint64_t unmatched_b = 0;   // records of B with no counterpart in A
+    std::vector<ps_t> samples;       // every matched delay, in the order B saw the frames
 
     ps_t jitter() const { return max - min; }
     long double mean_ps() const { return count ? static_cast<long double>(sum) / count : 0.0L; }
+    // The q-quantile (0..1) of the samples: the smallest sample with at least q x count
+    // samples <= it (nearest rank); 0 without samples.
+    ps_t quantile(double q) const;
     std::string name() const;        // "TT 100", "BE 3", "foreign 01-00-5e-00-00-01"
 };
 
@@ -57,7 +61,20 @@ delay_report extract_delays(const std::vector<pcap_record>& a, const std::vector
 delay_report extract_delays(const std::vector<pcap_record>& both);
 // Reads the files (read_pcap: std::runtime_error naming the file when it is unreadable,
 // truncated or not Ethernet). a == b (same path) means one capture holding both directions.
+// Both files are read against one time base (the earlier first record's second), so
+// wall-clock captures (seconds since 1970) work as well as simulator captures.
 delay_report extract_delays_from_files(const std::string& path_a, const std::string& path_b);
+
+// Send-stamp delays: for every frame with the ttesim header, capture time − `created` (the
+// sender's clock when it produced the frame, written into the header), with no second
+// capture. Used where the send side cannot be captured at the right place, e.g. a Linux
+// host, whose transmit tap sits after the qdisc (validation/measured/README.md). `created`
+// is 64-bit ps, too small for ps since 1970: senders on a wall clock write it modulo 2^64,
+// and the difference is taken modulo 2^64 — exact for any delay below 2^63 ps. base_seconds
+// is the time base of the records (read_pcap). The report counts the frames in records_b;
+// records without the header count as skipped.
+delay_report extract_send_delays(const std::vector<pcap_record>& b, std::int64_t base_seconds);
+delay_report extract_send_delays_from_file(const std::string& path);
 
 // Fixed-width table, times in µs with 6 decimals (exact ps), one line per flow.
 void print_delay_table(const delay_report& r, std::ostream& out);
