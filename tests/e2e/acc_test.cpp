@@ -1,0 +1,129 @@
+// The ACC case study end to end (issue 5): the four variants of topologies/ for their full
+// 100 s, checked against the driving behaviours of paper §5.2, the time-gap policy, the
+// platform's deadlines and each other. Expected values come from the scenario (set speed
+// 80 km/h, time gap 1.5 s, standstill 5 m, lead profile), not from earlier runs.
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tests/e2e/e2e_support.h"
+#include "tests/support/test_paths.h"
+
+namespace tte::test {
+namespace {
+
+struct run_result {
+    std::vector<double> t, v_host, v_lead, gap;   // km/h for speeds
+    YAML::Node plant;
+};
+
+run_result run_variant(const std::string& name, const std::string& extra = "") {
+    const std::string dir = scratch_dir("acc_" + name);
+    std::string out;
+    const int rc = ttesim("run " + source_path("topologies/" + name + ".yaml") + " --quiet --out " + dir + extra, &out);
+    EXPECT_EQ(rc, 0) << out;
+    run_result r;
+    r.plant = YAML::LoadFile(dir + "/plant.json");
+    const auto lines = split(read_file(dir + "/signals.csv"), '\n');
+    const auto header = split(lines.at(0), ',');
+    auto col = [&header](const std::string& n) {
+        return static_cast<std::size_t>(std::find(header.begin(), header.end(), n) - header.begin());
+    };
+    const std::size_t cv = col("plant.v_host"), cl = col("plant.v_lead"), cg = col("plant.gap");
+    for (std::size_t i = 1; i < lines.size(); ++i) {
+        if (lines[i].empty()) continue;
+        const auto f = split(lines[i], ',');
+        r.t.push_back(std::stod(f[0]));
+        r.v_host.push_back(3.6 * std::stod(f.at(cv)));
+        r.v_lead.push_back(3.6 * std::stod(f.at(cl)));
+        r.gap.push_back(std::stod(f.at(cg)));
+    }
+    return r;
+}
+
+// Value at time `s` (samples every 1 ms from 1 ms).
+double at(const std::vector<double>& x, double s) { return x.at(static_cast<std::size_t>(std::lround(s * 1000)) - 1); }
+double max_between(const std::vector<double>& x, double a, double b) {
+    double m = -1e300;
+    for (double s = a; s <= b; s += 0.001) m = std::max(m, at(x, s));
+    return m;
+}
+double desired_gap(double v_kmh) { return 5.0 + 1.5 * v_kmh / 3.6; }
+
+void expect_driving_behaviours(const run_result& r, const std::string& name) {
+    SCOPED_TRACE(name);
+    ASSERT_EQ(r.t.size(), 100000u);
+    // (1) No target at first (lead 130 m ahead, radar 100 m): up to the set speed and never above it.
+    EXPECT_LE(max_between(r.v_host, 0.001, 100), 80.0 + 0.05);
+    EXPECT_GT(max_between(r.v_host, 0.001, 15), 79.0);
+    // (2) Behind the slower lead (60 km/h until 50 s): its speed at the time-gap distance.
+    EXPECT_NEAR(at(r.v_host, 45), 60.0, 0.2);
+    EXPECT_NEAR(at(r.gap, 45), desired_gap(at(r.v_host, 45)), 1.0);
+    // (3) The lead speeds up to 90 km/h (50-60 s) and holds until 75 s: the host follows up to 80 km/h only.
+    EXPECT_LE(max_between(r.v_host, 50, 75), 80.0 + 0.05);
+    EXPECT_GT(at(r.v_host, 74), 79.0);
+    EXPECT_GT(at(r.v_lead, 74), 89.9);
+    // (4) The lead slows to 50 km/h (75-85 s): the host slows with it and keeps the gap.
+    EXPECT_NEAR(at(r.v_host, 100), 50.0, 1.0);
+    EXPECT_NEAR(at(r.gap, 100), desired_gap(at(r.v_host, 100)), 1.5);
+    // No collision: the gap never closes below the standstill distance.
+    EXPECT_GT(*std::min_element(r.gap.begin(), r.gap.end()), 5.0);
+    EXPECT_EQ(r.plant["collision"].as<int>(), 0);
+    EXPECT_EQ(r.plant["deadline_misses"].as<int>(), 0);
+}
+
+// One test runs all four (each ~1-5 s CPU): the ordering needs them side by side.
+TEST(acc, four_variants_drive_as_the_paper_describes_and_order_by_platform_delay) {
+    const run_result ideal = run_variant("acc_ideal");
+    const run_result hil = run_variant("acc_10ms");
+    const run_result sync = run_variant("acc_10ms_sync");
+    const run_result fast = run_variant("acc_5ms");
+    expect_driving_behaviours(ideal, "acc_ideal");
+    expect_driving_behaviours(hil, "acc_10ms");
+    expect_driving_behaviours(sync, "acc_10ms_sync");
+    expect_driving_behaviours(fast, "acc_5ms");
+    const double o_ideal = ideal.plant["oscillation_kmh"].as<double>();
+    const double o_hil = hil.plant["oscillation_kmh"].as<double>();
+    const double o_sync = sync.plant["oscillation_kmh"].as<double>();
+    const double o_fast = fast.plant["oscillation_kmh"].as<double>();
+    // The unsynchronised RT target (control delay ~14 ms instead of ~4 ms) oscillates clearly more.
+    EXPECT_GT(o_hil, 1.5 * o_sync) << o_hil << " vs " << o_sync;
+    // Synchronised 10 ms and 5 ms: at most the reference's ripple plus 10 %.
+    EXPECT_LE(o_sync, 1.1 * o_ideal);
+    EXPECT_LE(o_fast, 1.1 * o_ideal);
+}
+
+// Same scenario and seed: byte-identical signals, tasks and pcap; another seed draws other
+// drifts, which move the synchronised clocks and so the frame times in the capture.
+TEST(acc, same_seed_same_outputs) {
+    auto files = [](const std::string& tag, const std::string& extra) {
+        const std::string dir = scratch_dir("acc_det_" + tag);
+        EXPECT_EQ(ttesim("run " + source_path("topologies/acc_10ms.yaml") + " --quiet --duration '3 s' --out " + dir + extra), 0);
+        return std::vector<std::string>{read_file(dir + "/signals.csv"), read_file(dir + "/tasks.csv"),
+                                        read_file(dir + "/rt.sw.pcap")};
+    };
+    const auto a = files("a", ""), b = files("b", ""), c = files("c", " --seed 7");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_FALSE(a[i].empty());
+        EXPECT_EQ(a[i], b[i]) << "output " << i << " differs between two runs with the same seed";
+    }
+    EXPECT_NE(a[2], c[2]) << "a different seed left the capture unchanged";
+}
+
+// Paper Fig. 13: the timing diagram of the synchronised set-up, every task meeting its deadline.
+TEST(acc, timing_diagram_of_the_synchronised_setup) {
+    const std::string dir = scratch_dir("acc_timing");
+    ASSERT_EQ(ttesim("run " + source_path("topologies/acc_10ms_sync.yaml") + " --quiet --duration '1 s' --out " + dir), 0);
+    const std::string svg = read_file(dir + "/timing.svg");
+    for (const char* task : {"InputHandler", "OutputHandler", "InstrClstrSens", "InstrClstrAct", "UpperLevelController",
+                             "LowLevelController", "SpeedIsr", "RadarIsr"})
+        EXPECT_NE(svg.find(task), std::string::npos) << task;
+    EXPECT_EQ(svg.find("#d62728"), std::string::npos) << "a deadline was missed";
+    EXPECT_NE(read_file(dir + "/tasks.vcd").find("UpperLevelController"), std::string::npos);
+}
+
+} // namespace
+} // namespace tte::test
