@@ -56,6 +56,9 @@ network:
   best_effort:
     - { name: cross, from: ecu1, to: ecu3, size: 1518 B, load: 30 % }
 
+# Sensor specifications (noise as one standard deviation): wheel-speed 0.05 km/h, accelerometer
+# 0.02 m/s^2, radar range 0.1 m and range rate 0.1 m/s. The noise is what keeps the loop moving
+# in steady following; how much of it reaches the speed depends on the period and the delay.
 plant:
   model: vehicle_pair
   vehicle: ode
@@ -73,11 +76,11 @@ nodes:
     rtos: { scheduler: fixed_priority, context_switch: 5 us, scheduling_overhead: 2 us, clock: synchronized }
     bus: { latency: 100 ns }
     sensors:
-      - { name: speed,        variable: v_host,          period: 10 ms, irq: 1, signal: v_host }
-      - { name: accel,        variable: a_host,          period: 10 ms, irq: 1, signal: a_host }
+      - { name: speed,        variable: v_host,          period: 10 ms, irq: 1, signal: v_host, noise: 0.05 km/h }
+      - { name: accel,        variable: a_host,          period: 10 ms, irq: 1, signal: a_host, noise: 0.02 m/s^2 }
       - { name: radar_target, variable: radar_target,    period: 10 ms, irq: 2 }
-      - { name: radar_gap,    variable: radar_gap,       period: 10 ms, irq: 2 }
-      - { name: radar_speed,  variable: radar_rel_speed, period: 10 ms, irq: 2, signal: radar_rel_speed }
+      - { name: radar_gap,    variable: radar_gap,       period: 10 ms, irq: 2, noise: 0.1 m }
+      - { name: radar_speed,  variable: radar_rel_speed, period: 10 ms, irq: 2, signal: radar_rel_speed, noise: 0.1 m/s }
     actuators:
       - { name: throttle, variable: throttle, signal: throttle_cmd }
       - { name: brake,    variable: brake,    signal: brake_cmd }

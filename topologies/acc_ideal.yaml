@@ -17,6 +17,9 @@ network:
   links:
     - { ends: [rt, sw], length: 5 m }
 
+# Sensor specifications (noise as one standard deviation): wheel-speed 0.05 km/h, accelerometer
+# 0.02 m/s^2, radar range 0.1 m and range rate 0.1 m/s. The noise is what keeps the loop moving
+# in steady following; how much of it reaches the speed depends on the period and the delay.
 plant:
   model: vehicle_pair
   vehicle: ode
@@ -32,11 +35,11 @@ nodes:
   rt:
     rtos: { scheduler: fixed_priority }
     sensors:
-      - { name: speed,            variable: v_host,           period: 10 ms, signal: v_host }
-      - { name: accel,            variable: a_host,           period: 10 ms, signal: a_host }
+      - { name: speed,            variable: v_host,           period: 10 ms, signal: v_host, noise: 0.05 km/h }
+      - { name: accel,            variable: a_host,           period: 10 ms, signal: a_host, noise: 0.02 m/s^2 }
       - { name: radar_target,     variable: radar_target,     period: 10 ms }
-      - { name: radar_gap,        variable: radar_gap,        period: 10 ms }
-      - { name: radar_speed,      variable: radar_rel_speed,  period: 10 ms, signal: radar_rel_speed }
+      - { name: radar_gap,        variable: radar_gap,        period: 10 ms, noise: 0.1 m }
+      - { name: radar_speed,      variable: radar_rel_speed,  period: 10 ms, signal: radar_rel_speed, noise: 0.1 m/s }
       - { name: set_speed_switch, variable: driver_set_speed, period: 10 ms, signal: driver_set_speed }
       - { name: time_gap_switch,  variable: driver_time_gap,  period: 10 ms, signal: driver_time_gap }
     actuators:

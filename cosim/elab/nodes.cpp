@@ -349,7 +349,7 @@ node_set::node_set(const scenario& s, const std::vector<tte_device*>& devices, r
             const rtos::pe_clock sc = c.own_clock ? rtos::pe_clock::independent(drifting_clock(c.drift_ppm, tick, 0))
                                                   : rtos::pe_clock::synchronised(nd.pe->clock().base());
             nd.sensors.push_back(std::make_unique<rtos::sensor>(
-                (base + "_" + module_name(c.name)).c_str(), rtos::sensor_params{c.variable, c.period, c.offset, c.irq},
+                (base + "_" + module_name(c.name)).c_str(), rtos::sensor_params{c.variable, c.period, c.offset, c.irq, c.noise, s.seed},
                 *plant, sc));
             rtos::sensor& sen = *nd.sensors.back();
             if (c.irq != 0) sen.irq.bind(nd.hal->irq_in);

@@ -1766,7 +1766,7 @@ void scenario_reader::read_node_sensors(const located& at, node_config& n) {
     if (!items) return;
     const auto sig = detail::signature_of(s_.plant);
     for (const located& item : *items) {
-        const map_view m(d_, item, {"name", "variable", "signal", "period", "offset", "irq", "clock", "drift"},
+        const map_view m(d_, item, {"name", "variable", "signal", "period", "offset", "irq", "clock", "drift", "noise"},
                          "a sensor map, e.g. { name: speed, variable: v_host, period: 10 ms, irq: 1 }");
         if (!m.valid()) continue;
         sensor_config c;
@@ -1795,6 +1795,19 @@ void scenario_reader::read_node_sensors(const located& at, node_config& n) {
             if (auto x = detail::read_integer(d_, *v, 1, 255)) c.irq = static_cast<std::uint32_t>(*x);
         if (auto v = m.get("clock"))
             if (auto x = detail::read_choice(d_, *v, {"pe", "independent"})) c.own_clock = *x == 1;
+        if (auto v = m.get("noise")) {
+            // In the variable's SI unit: a bare number, or a speed, distance or acceleration.
+            if (auto text = detail::read_scalar(d_, *v, "a noise standard deviation, e.g. 0.1 m")) {
+                parse_result<double> r = parse_physical(*text, physical::dimensionless);
+                for (const physical k : {physical::speed, physical::distance, physical::acceleration})
+                    if (!r) r = parse_physical(*text, k);
+                if (!r)
+                    d_.error(*v, "expected a standard deviation as a number or with a unit of speed, distance or "
+                                 "acceleration, got '" + *text + "'");
+                else if (*r < 0) d_.error(*v, "a standard deviation cannot be negative, got '" + *text + "'");
+                else c.noise = *r;
+            }
+        }
         if (auto v = m.get("drift")) {
             if (!c.own_clock) d_.error(v->key_pos, v->path, "'drift' applies to clock: independent only");
             else if (auto p = detail::read_ppm(d_, *v, true)) c.drift_ppm = *p;

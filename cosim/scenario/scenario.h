@@ -202,6 +202,7 @@ struct sensor_config {
     std::string signal;                   // shared variable filled when the PE fetches it (default: name)
     ps_t period = 0, offset = 0;
     std::uint32_t irq = 0;                // 0: raises no IRQ (polled by tasks' `samples`)
+    double noise = 0;                     // standard deviation of Gaussian measurement noise, SI (0: exact)
     bool own_clock = false;               // `clock: independent` (own drifting clock) or `pe` (default)
     double drift_ppm = 0;
     source_pos pos;

@@ -1,5 +1,7 @@
 #include "rtos/io/sensor.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <cstring>
 
@@ -10,7 +12,8 @@ constexpr const char* msg_type = "ttesim/rtos/sensor";
 }
 
 sensor::sensor(sc_core::sc_module_name name, const sensor_params& p, plant_variables& plant, pe_clock clock)
-    : sc_core::sc_module(name), socket("socket"), irq("irq"), params_(p), plant_(plant), clock_(clock) {
+    : sc_core::sc_module(name), socket("socket"), irq("irq"), params_(p), plant_(plant), clock_(clock),
+      noise_(p.seed, this->name()) {
     const auto h = plant_.find(params_.variable);
     if (!h) SC_REPORT_ERROR(msg_type, (std::string(this->name()) + ": no plant variable " + params_.variable).c_str());
     else variable_ = *h;
@@ -43,6 +46,11 @@ void sensor::sample() {
         return;
     }
     value_ = plant_.get(variable_);
+    if (params_.noise_stddev > 0) {
+        // Box-Muller on two uniform draws (1 - unit() is in (0, 1], so the log is finite).
+        const double u1 = 1.0 - noise_.unit(), u2 = noise_.unit();
+        value_ += params_.noise_stddev * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+    }
     sampled_at_ = now_ps();
     ++samples_;
     next_local_ += params_.period;

@@ -18,6 +18,7 @@
 #include "rtos/hal/irq_if.h"
 #include "rtos/io/plant_variables.h"
 #include "rtos/kernel/pe_clock.h"
+#include "ttethernet/core/random.h"
 
 namespace tte::rtos {
 
@@ -26,6 +27,11 @@ struct sensor_params {
     ps_t period = 0;   // local-clock ps, > 0
     ps_t offset = 0;
     std::uint32_t irq = 0;
+    // Measurement noise: a zero-mean Gaussian of this standard deviation (units of the
+    // variable; 0: exact) added to every sample, drawn from the sensor's own stream
+    // (seed, module name), so noise is reproducible and independent of other components.
+    double noise_stddev = 0;
+    std::uint64_t seed = 1;
 };
 
 class sensor : public sc_core::sc_module {
@@ -64,6 +70,7 @@ class sensor : public sc_core::sc_module {
     ps_t sampled_at_ = -1;
     std::uint64_t samples_ = 0;
     sc_core::sc_event due_;
+    random_stream noise_;
 };
 
 } // namespace tte::rtos

@@ -89,11 +89,13 @@ TEST(acc, four_variants_drive_as_the_paper_describes_and_order_by_platform_delay
     const double o_hil = hil.plant["oscillation_kmh"].as<double>();
     const double o_sync = sync.plant["oscillation_kmh"].as<double>();
     const double o_fast = fast.plant["oscillation_kmh"].as<double>();
-    // The unsynchronised RT target (control delay ~14 ms instead of ~4 ms) oscillates clearly more.
-    EXPECT_GT(o_hil, 1.5 * o_sync) << o_hil << " vs " << o_sync;
-    // Synchronised 10 ms and 5 ms: at most the reference's ripple plus 10 %.
-    EXPECT_LE(o_sync, 1.1 * o_ideal);
-    EXPECT_LE(o_fast, 1.1 * o_ideal);
+    // Paper §5.2-5.3: the unsynchronised RT target (control delay ~14 ms instead of ~4 ms)
+    // oscillates most, the synchronised 10 ms design less, the 5 ms design least (the sensor
+    // noise each sample carries is held half as long). With the scenarios' seed 1.
+    EXPECT_GT(o_hil, 1.2 * o_sync) << o_hil << " vs " << o_sync;
+    EXPECT_GT(o_sync, 1.2 * o_fast) << o_sync << " vs " << o_fast;
+    // The reference samples every 10 ms too, so it is no better than the 5 ms design.
+    EXPECT_GT(o_ideal, o_fast) << o_ideal << " vs " << o_fast;
 }
 
 // Same scenario and seed: byte-identical signals, tasks and pcap; another seed draws other
