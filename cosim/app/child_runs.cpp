@@ -12,6 +12,37 @@
 
 namespace tte::app {
 
+namespace {
+int exit_status(int st) { return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0); }
+} // namespace
+
+int spawn(const std::vector<std::string>& args, const std::string& log) {
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("cannot start a child process (fork failed)");
+    if (pid == 0) {
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) {
+            dup2(fd, 1);
+            dup2(fd, 2);
+            close(fd);
+        }
+        std::vector<char*> argv;
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(args[0].c_str(), argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+int run_logged(const std::vector<std::string>& args, const std::string& log) {
+    const pid_t pid = spawn(args, log);
+    int st = 0;
+    while (waitpid(pid, &st, 0) < 0) {
+    }
+    return exit_status(st);
+}
+
 void run_children(std::vector<child_run>& runs, const std::string& self, unsigned jobs) {
     jobs = std::max(1u, jobs);
     std::map<pid_t, std::size_t> active;
@@ -28,23 +59,7 @@ void run_children(std::vector<child_run>& runs, const std::string& self, unsigne
                 for (const auto& a : args) cmd << "'" << a << "' ";
                 cmd << "\n";
             }
-            const std::string log = r.dir + "/run.log";
-            const pid_t pid = fork();
-            if (pid < 0) throw std::runtime_error("cannot start a child process (fork failed)");
-            if (pid == 0) {
-                const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-                if (fd >= 0) {
-                    dup2(fd, 1);
-                    dup2(fd, 2);
-                    close(fd);
-                }
-                std::vector<char*> argv;
-                for (auto& a : args) argv.push_back(a.data());
-                argv.push_back(nullptr);
-                execv(self.c_str(), argv.data());
-                _exit(127);
-            }
-            active.emplace(pid, next++);
+            active.emplace(spawn(args, r.dir + "/run.log"), next++);
         }
         int st = 0;
         struct rusage ru {};
@@ -53,7 +68,7 @@ void run_children(std::vector<child_run>& runs, const std::string& self, unsigne
         const auto it = active.find(done);
         if (it == active.end()) continue;
         child_run& r = runs[it->second];
-        r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+        r.status = exit_status(st);
         r.cpu_seconds = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
                         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
         r.max_rss_kib = static_cast<double>(ru.ru_maxrss);

@@ -19,6 +19,12 @@ struct child_run {
     double max_rss_kib = 0;
 };
 
+// Starts args[0] with `args` as its argv, stdout and stderr into the file `log`. Throws
+// std::runtime_error when the process cannot be started.
+int spawn(const std::vector<std::string>& args, const std::string& log);
+// spawn() and wait: the exit status (128 + signal when killed).
+int run_logged(const std::vector<std::string>& args, const std::string& log);
+
 // Runs `self run <scenario> --quiet --out <dir> ...` for every entry. Throws
 // std::runtime_error when a process cannot be started.
 void run_children(std::vector<child_run>& runs, const std::string& self, unsigned jobs);

@@ -26,6 +26,7 @@ struct variant {
     std::string name;
     child_run run;
     YAML::Node plant;                                  // plant.json of the run
+    bool have_plant = false;
     std::map<std::string, std::vector<double>> columns;   // signals.csv
     std::string problem;
 };
@@ -184,7 +185,10 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
         }
         try {
             v.plant = YAML::LoadFile(v.run.dir + "/plant.json");
+            v.have_plant = v.plant.IsMap();
         } catch (const std::exception&) {
+        }
+        if (!v.have_plant) {
             v.problem = "no plant figures (" + v.run.dir + "/plant.json): does the scenario have a plant: section?";
             all_ok = false;
             continue;
@@ -199,7 +203,7 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
     std::ofstream csv(out + "/compare.csv");
     csv << "variant,oscillation_kmh,final_gap_error_m,min_gap_m,max_v_host_kmh,collision,deadline_misses,cpu_s\n";
     for (const variant& v : vs) {
-        if (!v.problem.empty() && !v.plant) {
+        if (!v.have_plant) {
             table << std::left << std::setw(18) << v.name << "  " << v.problem << "\n";
             continue;
         }

@@ -1,6 +1,8 @@
 // The measured suite: see measured_suite.h and validation/measured/README.md.
 #include "cosim/app/measured_suite.h"
 
+#include "cosim/app/child_runs.h"
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -107,27 +109,7 @@ config load_config(const std::string& dir) {
 }
 
 // Runs args[0] with its output into `log`; returns the exit status (128 + signal if killed).
-int run_child(const std::vector<std::string>& args, const std::string& log) {
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork failed");
-    if (pid == 0) {
-        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fd >= 0) {
-            dup2(fd, 1);
-            dup2(fd, 2);
-            close(fd);
-        }
-        std::vector<char*> argv;
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(args[0].c_str(), argv.data());
-        _exit(127);
-    }
-    int st = 0;
-    while (waitpid(pid, &st, 0) < 0) {
-    }
-    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-}
+int run_child(const std::vector<std::string>& args, const std::string& log) { return run_logged(args, log); }
 
 std::string read_text(const std::string& path) {
     std::ifstream in(path);

@@ -1,5 +1,7 @@
 // ttesim validate: see validate.h and validation/README.md.
 #include "cosim/app/validate.h"
+
+#include "cosim/app/child_runs.h"
 #include "cosim/app/measured_suite.h"
 
 #include <sys/wait.h>
@@ -185,48 +187,12 @@ suite load_suite(const std::string& name, const std::string& dir, std::vector<ru
     return s;
 }
 
-// Runs every spec as `self run ...` children, `jobs` at a time.
+// Runs every spec as `self run ...` children, `jobs` at a time (child_runs.h).
 void execute(std::vector<run_spec>& runs, const std::string& self, unsigned jobs) {
-    std::map<pid_t, std::size_t> active;
-    std::size_t next = 0;
-    while (next < runs.size() || !active.empty()) {
-        while (next < runs.size() && active.size() < jobs) {
-            run_spec& r = runs[next];
-            fs::create_directories(r.dir);
-            std::vector<std::string> args = {self, "run", r.scenario, "--quiet", "--out", r.dir};
-            if (!r.duration.empty()) args.insert(args.end(), {"--duration", r.duration});
-            for (const auto& s : r.sets) args.insert(args.end(), {"--set", s});
-            {
-                std::ofstream cmd(r.dir + "/command.txt");
-                for (const auto& a : args) cmd << "'" << a << "' ";
-                cmd << "\n";
-            }
-            const std::string log = r.dir + "/run.log";
-            const pid_t pid = fork();
-            if (pid < 0) throw std::runtime_error("fork failed");
-            if (pid == 0) {
-                const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-                if (fd >= 0) {
-                    dup2(fd, 1);
-                    dup2(fd, 2);
-                    close(fd);
-                }
-                std::vector<char*> argv;
-                for (auto& a : args) argv.push_back(a.data());
-                argv.push_back(nullptr);
-                execv(self.c_str(), argv.data());
-                _exit(127);
-            }
-            active.emplace(pid, next++);
-        }
-        int st = 0;
-        const pid_t done = wait(&st);
-        if (done < 0) break;
-        const auto it = active.find(done);
-        if (it == active.end()) continue;
-        runs[it->second].status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-        active.erase(it);
-    }
+    std::vector<child_run> children;
+    for (const run_spec& r : runs) children.push_back({r.scenario, r.dir, r.duration, r.sets});
+    run_children(children, self, jobs);
+    for (std::size_t i = 0; i < runs.size(); ++i) runs[i].status = children[i].status;
 }
 
 // The case's value in one run; false with `why` when it cannot be had.
