@@ -127,5 +127,44 @@ TEST(acc, timing_diagram_of_the_synchronised_setup) {
     EXPECT_NE(read_file(dir + "/tasks.vcd").find("UpperLevelController"), std::string::npos);
 }
 
+// Release times of one task from tasks.csv, in ps.
+std::vector<long long> releases(const std::string& csv, const std::string& pe, const std::string& task) {
+    std::vector<long long> out;
+    for (const std::string& line : split(csv, '\n')) {
+        const auto f = split(line, ',');
+        if (f.size() >= 4 && f[1] == pe && f[2] == task && f[3] == "release") out.push_back(std::stoll(f[0]));
+    }
+    return out;
+}
+
+// Issue 4 "clock synchronisation of the PE", under the real AS6802 service: the PEs of ecu2 and
+// ecu3 run on their end systems' clocks, which drift by 5..50 ppm and are stepped every
+// integration cycle; their releases stay on the global time base (UpperLevelController at 2 ms,
+// LowLevelController at 3 ms of every period: 1 ms apart to within 1 us, the order of the
+// synchronisation precision). The RT target of acc_10ms runs on its own clock (35 ppm, phase
+// 5 ms): its releases are exactly where that clock alone puts them.
+TEST(acc, synchronised_and_independent_pe_clocks) {
+    const std::string dir = scratch_dir("acc_clocks");
+    ASSERT_EQ(ttesim("run " + source_path("topologies/acc_10ms.yaml") + " --quiet --duration '10 s' --out " + dir), 0);
+    const std::string csv = read_file(dir + "/tasks.csv");
+    const auto upper = releases(csv, "net.ecu2_pe", "UpperLevelController");
+    const auto lower = releases(csv, "net.ecu3_pe", "LowLevelController");
+    ASSERT_GE(upper.size(), 999u);
+    ASSERT_EQ(upper.size(), lower.size());
+    long long worst = 0;
+    for (std::size_t k = 0; k < upper.size(); ++k) worst = std::max(worst, std::llabs(lower[k] - upper[k] - 1'000'000'000LL));
+    EXPECT_LT(worst, 1'000'000LL) << "worst deviation from 1 ms: " << worst << " ps";
+    // Independent: local = 5 ms + sim (1 + 35e-6); InputHandler at local 200 us + k 10 ms. The first
+    // release at or after local 5 ms is 10.2 ms; sim_at(L) = ceil((L - 5 ms) * 1e9 / (1e9 + 35000)).
+    const auto input = releases(csv, "net.rt_pe", "InputHandler");
+    ASSERT_GE(input.size(), 999u);
+    for (std::size_t j = 0; j < input.size(); ++j) {
+        const __int128 local = 10'200'000'000LL + static_cast<__int128>(j) * 10'000'000'000LL;
+        const __int128 num = (local - 5'000'000'000LL) * 1'000'000'000LL, den = 1'000'035'000LL;
+        const long long expected = static_cast<long long>((num + den - 1) / den);
+        ASSERT_EQ(input[j], expected) << "job " << j + 1;
+    }
+}
+
 } // namespace
 } // namespace tte::test
