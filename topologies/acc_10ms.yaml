@@ -111,4 +111,4 @@ traces:
   pcap: [rt.sw]          # the RT target's link: sensor and actuator messages, PCFs
   sync: false            # sync.csv would be ~57 MB for 100 s; the summary keeps the sync figures
   signals: [plant.v_host, plant.v_lead, plant.gap, ecu2.a_des, plant.throttle, plant.brake, ecu2.mode]
-  timing: [0 ms, 20 ms]
+  timing: [1 s, 1020 ms]  # two periods in steady state (the global time base forms at ~6.5 ms)

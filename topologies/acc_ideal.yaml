@@ -52,4 +52,4 @@ nodes:
 
 traces:
   signals: [plant.v_host, plant.v_lead, plant.gap, rt.a_des, plant.throttle, plant.brake, rt.mode]
-  timing: [0 ms, 20 ms]
+  timing: [1 s, 1020 ms]  # two periods in steady state (the global time base forms at ~6.5 ms)

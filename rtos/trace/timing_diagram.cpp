@@ -83,7 +83,15 @@ std::uint64_t timing_diagram::misses_in_window() const {
 }
 
 std::string timing_diagram::svg(const std::string& title) const {
-    const int left = 220, right = 30, top = 50, lane_h = 34, bottom = 50, width = 1200;
+    // Lane labels "task @ pe" (the PE without its module path): the margin fits the longest.
+    auto label = [](const lane& l) {
+        const std::size_t dot = l.pe.rfind('.');
+        return l.task + (l.isr ? " (ISR)" : "") + " @ " + (dot == std::string::npos ? l.pe : l.pe.substr(dot + 1));
+    };
+    std::size_t longest = 10;
+    for (const lane& l : lanes_) longest = std::max(longest, label(l).size());
+    const int left = 20 + 7 * static_cast<int>(longest), right = 30, top = 50, lane_h = 34, bottom = 50;
+    const int width = left + 1000 + right;
     const int height = top + lane_h * static_cast<int>(std::max<std::size_t>(lanes_.size(), 1)) + bottom;
     const double span = static_cast<double>(std::max<ps_t>(to_ - from_, 1));
     auto x = [&](ps_t t) {
@@ -115,8 +123,8 @@ std::string timing_diagram::svg(const std::string& title) const {
         const lane& l = lanes_[i];
         const int y0 = top + lane_h * static_cast<int>(i);
         const int base = y0 + lane_h - 6;
-        o << "<text x=\"" << left - 8 << "\" y=\"" << base - 8 << "\" text-anchor=\"end\">" << escape(l.task)
-          << (l.isr ? " (ISR)" : "") << " @ " << escape(l.pe) << "</text>\n"
+        o << "<text x=\"" << left - 8 << "\" y=\"" << base - 8 << "\" text-anchor=\"end\">" << escape(label(l))
+          << "</text>\n"
           << "<line x1=\"" << left << "\" y1=\"" << base << "\" x2=\"" << width - right << "\" y2=\"" << base
           << "\" stroke=\"#999\"/>\n";
         for (const job& j : l.jobs) {
