@@ -72,13 +72,13 @@ void overlay(const std::vector<variant>& vs, const std::string& column, const st
              double scale, double from, double to, const std::string& path, bool with_lead) {
     plot::chart c;
     c.title = title;
-    c.x = {"time [s]", from, to};
-    c.y = {ylabel};
+    c.x = plot::make_axis("time [s]", from, to);
+    c.y = plot::make_axis(ylabel);
     for (const variant& v : vs) {
         const auto t = v.columns.find("time_s");
         const auto y = v.columns.find(column);
         if (t == v.columns.end() || y == v.columns.end()) continue;
-        plot::series s{v.name, {}, {}};
+        plot::series s = plot::make_series(v.name);
         for (std::size_t i = 0; i < t->second.size() && i < y->second.size(); ++i)
             if (t->second[i] >= from && t->second[i] <= to) {
                 s.x.push_back(t->second[i]);
@@ -90,7 +90,7 @@ void overlay(const std::vector<variant>& vs, const std::string& column, const st
         const auto t = vs.front().columns.find("time_s");
         const auto y = vs.front().columns.find("plant.v_lead");
         if (t != vs.front().columns.end() && y != vs.front().columns.end()) {
-            plot::series s{"lead", {}, {}};
+            plot::series s = plot::make_series("lead");
             s.dashed = true;
             s.color = "#777";
             for (std::size_t i = 0; i < t->second.size(); ++i)

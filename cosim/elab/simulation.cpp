@@ -251,7 +251,7 @@ void simulation::write_plant_outputs(const run_report& r) const {
     std::vector<double> t(plant->v_host().size());
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i + 1) * dt;
     auto series_of = [&](const std::string& name, double scale) {
-        plot::series s{name, t, {}};
+        plot::series s = plot::make_series(name, t);
         for (std::size_t k = 0; k < plant->signal_names().size(); ++k)
             if (plant->signal_names()[k] == name)
                 for (const double v : plant->series()[k]) s.y.push_back(v * scale);
@@ -260,9 +260,9 @@ void simulation::write_plant_outputs(const run_report& r) const {
     };
     plot::chart v;
     v.title = "Velocities, " + scenario_.name;
-    v.x = {"time [s]"};
-    v.y = {"speed [km/h]"};
-    plot::series host{"host", t, {}};
+    v.x = plot::make_axis("time [s]");
+    v.y = plot::make_axis("speed [km/h]");
+    plot::series host = plot::make_series("host", t);
     for (const double x : plant->v_host()) host.y.push_back(3.6 * x);
     v.series.push_back(host);
     if (auto lead = series_of("plant.v_lead", 3.6); !lead.y.empty()) {
@@ -274,11 +274,11 @@ void simulation::write_plant_outputs(const run_report& r) const {
     plot::write_svg(v, options_.out_dir + "/velocity.svg");
     plot::chart g;
     g.title = "Gap to the lead, " + scenario_.name;
-    g.x = {"time [s]"};
-    g.y = {"gap [m]", 0.0};
-    plot::series gap{"gap", t, plant->gap()};
+    g.x = plot::make_axis("time [s]");
+    g.y = plot::make_axis("gap [m]", 0.0);
+    plot::series gap = plot::make_series("gap", t, plant->gap());
     g.series.push_back(gap);
-    plot::series policy{"time-gap policy", t, {}};
+    plot::series policy = plot::make_series("time-gap policy", t);
     policy.dashed = true;
     for (const double x : plant->v_host()) policy.y.push_back(plant->config().standstill + plant->config().time_gap * x);
     g.series.push_back(policy);

@@ -58,6 +58,22 @@ struct chart {
     int width = 900, height = 500;    // pixels; at least 200 x 150
 };
 
+// Builders for the common cases (aggregate initialisation leaves later members out).
+inline axis make_axis(std::string label, std::optional<double> min = {}, std::optional<double> max = {}) {
+    axis a;
+    a.label = std::move(label);
+    a.min = min;
+    a.max = max;
+    return a;
+}
+inline tte::plot::series make_series(std::string label, std::vector<double> x = {}, std::vector<double> y = {}) {
+    tte::plot::series s;
+    s.label = std::move(label);
+    s.x = std::move(x);
+    s.y = std::move(y);
+    return s;
+}
+
 std::string to_svg(const chart& c);
 // Throws std::runtime_error naming the file when it cannot be written.
 void write_svg(const chart& c, const std::string& path);
