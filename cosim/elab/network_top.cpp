@@ -299,11 +299,36 @@ std::vector<tte_device*> network_top::devices() const {
 network_top::~network_top() = default;
 
 void network_top::attach(network_observer* o) {
-    hub_.add(o);
-    for (auto& d : devices_) d->set_observer(&hub_);
+    global_observers_.push_back(o);
+    connect_observers();
+}
+
+void network_top::attach(network_observer* o, std::uint16_t device) {
+    device_observers_.resize(devices_.size());
+    device_observers_.at(device).push_back(o);
+    connect_observers();
+}
+
+// Each device reports to nothing (no observer: one pointer test per hook), to its only
+// observer directly, or to a hub of the global observers and its own.
+void network_top::connect_observers() {
+    device_observers_.resize(devices_.size());
+    hubs_.assign(devices_.size(), observer_hub{});
+    std::vector<network_observer*> target(devices_.size(), nullptr);
+    for (std::size_t d = 0; d < devices_.size(); ++d) {
+        std::vector<network_observer*> all = global_observers_;
+        all.insert(all.end(), device_observers_[d].begin(), device_observers_[d].end());
+        if (all.size() == 1) {
+            target[d] = all.front();
+        } else if (all.size() > 1) {
+            for (network_observer* o : all) hubs_[d].add(o);
+            target[d] = &hubs_[d];
+        }
+        devices_[d]->set_observer(target[d]);
+    }
     for (std::size_t k = 0; k < links_.size(); ++k) {
-        links_[k]->a_to_b.set_observer(&hub_, link_ends_[k].first);
-        links_[k]->b_to_a.set_observer(&hub_, link_ends_[k].second);
+        links_[k]->a_to_b.set_observer(target[link_ends_[k].first.device], link_ends_[k].first);
+        links_[k]->b_to_a.set_observer(target[link_ends_[k].second.device], link_ends_[k].second);
     }
 }
 
@@ -311,6 +336,12 @@ std::uint64_t network_top::activations() const {
     std::uint64_t n = 0;
     for (const auto& d : devices_) n += d->activations();
     for (const auto& l : links_) n += l->a_to_b.activations() + l->b_to_a.activations();
+    return n;
+}
+
+std::uint64_t network_top::frame_hops() const {
+    std::uint64_t n = 0;
+    for (const auto& d : devices_) n += d->transmissions();
     return n;
 }
 

@@ -21,13 +21,19 @@ class network_top : public sc_core::sc_module {
     network_top(sc_core::sc_module_name name, const scenario& s);
     ~network_top() override;
 
-    // Observers must be attached before the simulation starts.
+    // Observers must be attached before the simulation starts. attach(o) reports everything
+    // to o; attach(o, device) only what happens at that device (its ports and the drops of
+    // its outgoing links), so that one capture per device costs each frame a look at the
+    // captures of the devices it passes, not at all of them.
     void attach(network_observer* o);
+    void attach(network_observer* o, std::uint16_t device);
     const network_names& names() const { return names_; }
     tte_device& device(std::size_t i) { return *devices_[i]; }
     std::size_t device_count() const { return devices_.size(); }
     // Sum of process activations of all devices, ports and links.
     std::uint64_t activations() const;
+    // Frame-hops so far: frames started on any port (one frame crossing one link).
+    std::uint64_t frame_hops() const;
     // Longest frame wire time on the slowest link (pcap reorder horizon).
     ps_t longest_frame_time() const;
     const frame_pool& pool() const { return pool_; }
@@ -44,7 +50,10 @@ class network_top : public sc_core::sc_module {
     std::unique_ptr<node_set> nodes_;   // after devices_: its PEs run on device clocks
     std::vector<std::pair<port_id, port_id>> link_ends_;   // sender port of a_to_b, of b_to_a
     std::unique_ptr<sc_core::sc_module> faults_;
-    observer_hub hub_;
+    void connect_observers();
+    std::vector<network_observer*> global_observers_;
+    std::vector<std::vector<network_observer*>> device_observers_;   // attach(o, device), per device
+    std::vector<observer_hub> hubs_;                                 // per device: global + its own
     network_names names_;
     sync_params sync_;
 };

@@ -32,7 +32,7 @@ void simulation::request_stop() { stop_requested = 1; }
 
 simulation::simulation(const scenario& s, const run_options& options) : scenario_(s), options_(options) {
     top_ = std::make_unique<network_top>("net", s);
-    if (s.traces.stats) {
+    if (s.traces.stats && options_.reports) {
         stats_ = std::make_unique<traces::latency_stats>(top_->names());
         top_->attach(stats_.get());
     }
@@ -40,8 +40,10 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         std::error_code ec;
         std::filesystem::create_directories(options_.out_dir, ec);
         if (ec) throw std::runtime_error("cannot create output directory '" + options_.out_dir + "': " + ec.message());
-        drops_ = std::make_unique<traces::drop_log>(options_.out_dir + "/drops.csv", top_->names());
-        top_->attach(drops_.get());
+        if (options_.reports) {
+            drops_ = std::make_unique<traces::drop_log>(options_.out_dir + "/drops.csv", top_->names());
+            top_->attach(drops_.get());
+        }
         for (const std::string& point : s.traces.pcap) {
             // "device" or "device.peer" (validated by the loader).
             const auto dot = point.find('.');
@@ -58,9 +60,9 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
                                                                     top_->names(), static_cast<std::uint16_t>(d),
                                                                     port, top_->longest_frame_time(),
                                                                     s.traces.snaplen));
-            top_->attach(pcaps_.back().get());
+            top_->attach(pcaps_.back().get(), static_cast<std::uint16_t>(d));
         }
-        if (top_->nodes().size() > 0) {
+        if (top_->nodes().size() > 0 && options_.reports) {
             const std::string path = options_.out_dir + "/tasks.csv";
             tasks_file_.open(path, std::ios::binary);
             if (!tasks_file_) throw std::runtime_error("cannot create '" + path + "'");
@@ -68,7 +70,7 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
             top_->nodes().attach(tasks_csv_.get());
         }
     }
-    if (s.network.sync.enabled) {
+    if (s.network.sync.enabled && options_.reports) {
         const bool file = !options_.out_dir.empty() && s.traces.sync;
         sync_trace_ = std::make_unique<traces::sync_trace>(file ? options_.out_dir + "/sync.csv" : "", top_->names());
         top_->attach(sync_trace_.get());
@@ -114,8 +116,7 @@ run_report simulation::run(std::ostream& log) {
     r.cpu_seconds = cpu_now() - cpu0;
     r.activations = top_->activations();
     r.delta_cycles = sc_core::sc_delta_count() - delta0;
-    if (stats_)
-        for (int c = 0; c < traffic_class_count; ++c) r.frame_hops += stats_->transmitted(static_cast<traffic_class>(c));
+    r.frame_hops = top_->frame_hops();
     for (auto& p : pcaps_) p->close();
     if (drops_) drops_->close();
     if (sync_trace_) sync_trace_->close();
@@ -148,7 +149,7 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
 }
 
 void simulation::write_reports(const run_report& r) const {
-    if (options_.out_dir.empty() || !stats_) return;
+    if (options_.out_dir.empty() || !stats_ || !options_.reports) return;
     stats_->write_csv(options_.out_dir + "/latency.csv");
     stats_->write_json(options_.out_dir + "/summary.json");
     std::ofstream run(options_.out_dir + "/run.txt");

@@ -22,6 +22,10 @@ namespace tte::cosim {
 struct run_options {
     std::string out_dir;     // empty: write no files
     bool progress = false;   // progress line on stderr while running
+    // false: attach nothing but the scenario's pcap captures — no latency statistics, drop
+    // log, synchronisation trace and monitor, task trace or reports — so that a benchmark
+    // measures the model alone (frame-hops and activations are counted regardless).
+    bool reports = true;
 };
 
 struct run_report {

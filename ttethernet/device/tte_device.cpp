@@ -47,6 +47,12 @@ std::uint64_t tte_device::activations() const {
     return n;
 }
 
+std::uint64_t tte_device::transmissions() const {
+    std::uint64_t n = 0;
+    for (const auto& p : ports_) n += p->transmissions();
+    return n;
+}
+
 // --- power and faults --------------------------------------------------------------------
 
 void tte_device::start_of_simulation() {

@@ -81,6 +81,8 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     ps_t power_on_time() const { return power_on_at_; }
     // Process activations of this device and its ports (kernel cost accounting).
     std::uint64_t activations() const;
+    // Frames sent by all ports of this device (frame-hops).
+    std::uint64_t transmissions() const;
 
   protected:
     // One pending action at a local time. Kinds below `first_base_kind` are the derived class's.

@@ -210,6 +210,7 @@ void egress_port::stamp_transparent_clock(frame& f, ps_t now) const {
 
 void egress_port::start(frame_ref f, source from, int rc_index) {
     const ps_t now = now_ps();
+    ++transmissions_;
     if (source_port_) f->source_tx = now;
     if (f->cls == traffic_class::pcf) {
         current_tc_before_ = f->pcf.transparent_clock;

@@ -80,6 +80,9 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     const port_params& params() const { return params_; }
     port_id id() const { return id_; }
     std::uint64_t activations() const { return activations_; }
+    // Frames this port started to send (frame-hops), aborted ones included; counted with or
+    // without an observer, so a run without traces still reports its work.
+    std::uint64_t transmissions() const { return transmissions_; }
 
   private:
     static constexpr ps_t never = std::numeric_limits<ps_t>::max();
@@ -134,6 +137,7 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     sc_core::sc_event wake_;
     ps_t armed_at_ = never;
     std::uint64_t activations_ = 0;
+    std::uint64_t transmissions_ = 0;
 };
 
 } // namespace tte
