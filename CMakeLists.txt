@@ -44,7 +44,7 @@ ttesim_library(ttethernet DIRS ttethernet/link ttethernet/port ttethernet/device
 ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
 ttesim_library(rtos DIRS rtos DEPS ttethernet)
 ttesim_library(scenario DIRS cosim/scenario DEPS ttethernet_core yaml-cpp)
-ttesim_library(cosim DIRS cosim/elab DEPS scenario ttethernet traces rtos)
+ttesim_library(cosim DIRS cosim/elab cosim/bench DEPS scenario ttethernet traces rtos)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/app/*.cpp)
 add_executable(ttesim ${app_srcs})

@@ -4,6 +4,7 @@
 //   ttesim check FILE...
 //   ttesim delays A.pcap [B.pcap] [--csv FILE]
 //   ttesim validate [SUITE...] [--out DIR]
+//   ttesim bench [--quick] [--out DIR] [--case NAME...]
 //
 // Exit codes: 0 success, 1 runtime failure (or interrupted run), 2 bad input (command line
 // or scenario file).
@@ -18,6 +19,7 @@
 #include <boost/program_options.hpp>
 #include <systemc>
 
+#include "cosim/app/bench.h"
 #include "cosim/app/validate.h"
 #include "cosim/elab/simulation.h"
 #include "cosim/scenario/loader.h"
@@ -44,6 +46,7 @@ const char* const overview =
     "                per-VL end-to-end delays between two captures (or within one)\n"
     "  validate [SUITE...]\n"
     "                run the validation suites of validation/ and write a report\n"
+    "  bench         measure simulation speed against the bare kernel (table + JSON)\n"
     "\n"
     "Run 'ttesim <command> --help' for the options of a command.\n"
     "Scenario files are described in topologies/README.md; try: ttesim run topologies/star.yaml\n"
@@ -213,6 +216,7 @@ int sc_main(int argc, char* argv[]) {
         if (command == "check") return cmd_check(args);
         if (command == "delays") return cmd_delays(args);
         if (command == "validate") return app::cmd_validate(args, argv[0]);
+        if (command == "bench") return app::cmd_bench(args);
         std::cerr << "ttesim: unknown command '" << command << "'\n\n" << overview;
         return exit_bad_input;
     } catch (const po::error& e) {

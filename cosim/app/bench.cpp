@@ -1,0 +1,622 @@
+// ttesim bench: see bench.h and the "Performance and cost model" section of README.md.
+#include "cosim/app/bench.h"
+
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include <boost/program_options.hpp>
+
+#include "cosim/bench/kernel_reference.h"
+#include "cosim/bench/scale_network.h"
+#include "cosim/elab/simulation.h"
+#include "cosim/scenario/loader.h"
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace tte::app {
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_failure = 1;
+constexpr int exit_bad_input = 2;
+
+// ------------------------------------------------------------------------------ the cases
+
+// One benchmark case. `scenario` is a path relative to the source tree, or "scale:N" for
+// the generated cascaded star of N end systems (cosim/bench/scale_network.h). Adding a case
+// is one line in `all_cases` below.
+struct bench_case {
+    std::string name;
+    std::string scenario;
+    ps_t duration = 0;          // simulated time of a full run
+    ps_t quick_duration = 0;    // with --quick
+    std::vector<std::string> sets;   // --set key=value overrides
+    std::string about;
+};
+
+constexpr ps_t ms = ps_per_ms;
+constexpr ps_t s = ps_per_s;
+
+// star.yaml with real AS6802 synchronisation: its three end systems SMs, the switch the CM,
+// drifting clocks (sync_medium's 5..50 ppm) and a 1 ms integration cycle with a precision
+// of 1 us. The TT windows of star.yaml are explicit and 20 us wide, so they stay as they are.
+const std::vector<std::string> star_sync_sets = {
+    "network.devices.node1.sync=SM",   "network.devices.node2.sync=SM",
+    "network.devices.node3.sync=SM",   "network.devices.switch1.sync=CM",
+    "network.integration_cycle=1 ms",  "network.clock={min_ppm: 5 ppm, max_ppm: 50 ppm}",
+    "network.sync={precision: 1 us}",
+};
+
+const std::vector<bench_case> all_cases = {
+    {"star", "topologies/star.yaml", 10 * s, 1 * s, {}, "CoRE4INET small_network With_Crosstraffic, as in the file (no sync)"},
+    {"star_sync", "topologies/star.yaml", 10 * s, 1 * s, star_sync_sets, "star.yaml with AS6802 sync: 3 SMs, 1 CM, 1 ms cycle"},
+    {"sync_medium", "topologies/sync_medium.yaml", 10 * s, 1 * s, {}, "CoRE4INET StandardIntegrity_medium: 6 SMs, 1 SC, 2 CMs"},
+    {"scale_16", "scale:16", 1 * s, 100 * ms, {}, "cascaded star, 16 end systems, 1 leaf + core"},
+    {"scale_128", "scale:128", 1 * s, 50 * ms, {}, "cascaded star, 128 end systems, 8 leaves + core"},
+    {"scale_1024", "scale:1024", 1 * s, 10 * ms, {}, "cascaded star, 1024 end systems, 64 leaves + core"},
+};
+
+enum class trace_mode { off, pcap };
+const char* to_string(trace_mode m) { return m == trace_mode::off ? "off" : "pcap"; }
+
+// ---------------------------------------------------------------------------- the results
+
+struct run_result {
+    std::string case_name;
+    trace_mode mode = trace_mode::off;
+    bool ok = false;
+    std::string error;
+    double simulated_s = 0;
+    double wall_s = 0, cpu_s = 0;               // the run: sc_start slices and closing the traces
+    double setup_wall_s = 0, setup_cpu_s = 0;   // loading and elaboration
+    double child_cpu_s = 0;                     // whole child (wait4)
+    long peak_rss_kib = 0;                      // whole child (wait4)
+    std::uint64_t delta_cycles = 0, activations = 0, frame_hops = 0, pcap_bytes = 0;
+    std::uint64_t end_systems = 0, devices = 0;
+
+    double sim_per_wall() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
+    double hops_per_cpu_s() const { return cpu_s > 0 ? static_cast<double>(frame_hops) / cpu_s : 0; }
+    double cpu_ns_per_hop() const { return frame_hops > 0 ? cpu_s * 1e9 / static_cast<double>(frame_hops) : 0; }
+};
+
+struct bench_results {
+    bool quick = false;
+    std::uint64_t reference_notifications = 0;
+    double reference_cpu_s = 0, reference_wall_s = 0;
+    long baseline_rss_kib = 0;   // a forked child that does nothing: what every child starts with
+    std::vector<run_result> runs;
+
+    double reference_rate() const {
+        return reference_cpu_s > 0 ? static_cast<double>(reference_notifications) / reference_cpu_s : 0;
+    }
+    double ratio(const run_result& r) const { return reference_rate() > 0 ? r.hops_per_cpu_s() / reference_rate() : 0; }
+    // Peak RSS above the empty child, per end system (traces-off runs hold no trace buffers).
+    double bytes_per_es(const run_result& r) const {
+        if (r.end_systems == 0) return 0;
+        return static_cast<double>(std::max(0L, r.peak_rss_kib - baseline_rss_kib)) * 1024.0 /
+               static_cast<double>(r.end_systems);
+    }
+    const run_result* find(const std::string& c, trace_mode m) const {
+        for (const auto& r : runs)
+            if (r.case_name == c && r.mode == m && r.ok) return &r;
+        return nullptr;
+    }
+};
+
+// --------------------------------------------------------------------------- the targets
+
+// A target of issue 7: a value computed from the results, compared with a limit. A value
+// of nullopt means a case it needs did not run (e.g. --case selected others).
+struct target {
+    std::string text;
+    std::function<std::optional<double>(const bench_results&)> value;
+    bool at_least = true;
+    double limit = 0;
+};
+
+using metric = std::function<double(const bench_results&, const run_result&)>;
+
+target on_case(const std::string& c, trace_mode m, const std::string& text, metric f, bool at_least, double limit) {
+    return {text, [=](const bench_results& b) -> std::optional<double> {
+                const run_result* r = b.find(c, m);
+                if (!r) return std::nullopt;
+                return f(b, *r);
+            },
+            at_least, limit};
+}
+
+// pcap on every port costs at most `limit` times the traces-off wall time.
+target pcap_cost(const std::string& c, double limit) {
+    return {c + ": pcap on every port / traces off, wall time",
+            [=](const bench_results& b) -> std::optional<double> {
+                const run_result* off = b.find(c, trace_mode::off);
+                const run_result* pcap = b.find(c, trace_mode::pcap);
+                if (!off || !pcap || off->wall_s <= 0) return std::nullopt;
+                return pcap->wall_s / off->wall_s;
+            },
+            false, limit};
+}
+
+std::vector<target> all_targets() {
+    const metric sim_per_wall = [](const bench_results&, const run_result& r) { return r.sim_per_wall(); };
+    const metric ratio = [](const bench_results& b, const run_result& r) { return b.ratio(r); };
+    const metric bytes_per_es = [](const bench_results& b, const run_result& r) { return b.bytes_per_es(r); };
+    std::vector<target> t = {
+        on_case("star_sync", trace_mode::off, "star_sync, traces off: simulated s per wall s", sim_per_wall, true, 60),
+        on_case("star_sync", trace_mode::pcap, "star_sync, pcap on every port: simulated s per wall s", sim_per_wall, true,
+                30),
+    };
+    for (const char* c : {"scale_16", "scale_128", "scale_1024"})
+        t.push_back(on_case(c, trace_mode::off, std::string(c) + ", traces off: frame-hops/s over the reference rate",
+                            ratio, true, 1.0 / 8));
+    t.push_back({"scale_1024 / scale_16, traces off: CPU per frame-hop",
+                 [](const bench_results& b) -> std::optional<double> {
+                     const run_result* big = b.find("scale_1024", trace_mode::off);
+                     const run_result* small = b.find("scale_16", trace_mode::off);
+                     if (!big || !small || small->cpu_ns_per_hop() <= 0) return std::nullopt;
+                     return big->cpu_ns_per_hop() / small->cpu_ns_per_hop();
+                 },
+                 false, 1.3});
+    t.push_back(on_case("scale_1024", trace_mode::off, "scale_1024, traces off: peak RSS bytes per end system",
+                        bytes_per_es, false, 64 * 1024));
+    for (const auto& c : all_cases) t.push_back(pcap_cost(c.name, 2.0));
+    return t;
+}
+
+// ------------------------------------------------------------------------ child processes
+
+double cpu_seconds_self() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
+double wall_now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct child_outcome {
+    int status = -1;                            // exit code, or -signal
+    std::map<std::string, std::string> values;  // "key value" lines the child wrote
+    double cpu_s = 0;
+    long max_rss_kib = 0;
+};
+
+// Runs `body` in a forked child; body writes "key value" lines to the pipe fd and returns
+// the child's exit code. The parent never elaborates, so every child starts clean.
+child_outcome run_in_child(const std::function<int(std::FILE*)>& body) {
+    int fds[2];
+    if (pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+        close(fds[0]);
+        int rc = exit_failure;
+        std::FILE* out = fdopen(fds[1], "w");
+        try {
+            rc = out ? body(out) : exit_failure;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "ttesim bench: %s\n", e.what());
+            rc = exit_failure;
+        }
+        if (out) std::fclose(out);
+        std::fflush(nullptr);
+        _exit(rc);   // no destructors: the kernel and the model die with the process
+    }
+    close(fds[1]);
+    child_outcome c;
+    std::string text;
+    char buf[4096];
+    for (;;) {
+        const ssize_t n = read(fds[0], buf, sizeof buf);
+        if (n > 0) {
+            text.append(buf, static_cast<std::size_t>(n));
+            continue;
+        }
+        if (n < 0 && errno == EINTR) continue;
+        break;
+    }
+    close(fds[0]);
+    int status = 0;
+    rusage u{};
+    while (wait4(pid, &status, 0, &u) < 0 && errno == EINTR) {
+    }
+    c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    c.cpu_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+              static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+    c.max_rss_kib = u.ru_maxrss;
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        const auto sp = line.find(' ');
+        if (sp != std::string::npos) c.values[line.substr(0, sp)] = line.substr(sp + 1);
+    }
+    return c;
+}
+
+double number(const child_outcome& c, const std::string& key) {
+    const auto it = c.values.find(key);
+    return it == c.values.end() ? 0 : std::stod(it->second);
+}
+std::uint64_t count(const child_outcome& c, const std::string& key) {
+    const auto it = c.values.find(key);
+    return it == c.values.end() ? 0 : std::stoull(it->second);
+}
+
+// The child of one run: load, elaborate, simulate, report.
+int run_case_child(std::FILE* out, const std::string& file, ps_t duration, const std::vector<std::string>& sets,
+                   trace_mode mode, const std::string& pcap_dir) {
+    const double wall0 = wall_now(), cpu0 = cpu_seconds_self();
+    cosim::load_options lo;
+    lo.overrides.push_back({"duration", std::to_string(duration) + " ps"});
+    for (const auto& kv : sets) {
+        const auto eq = kv.find('=');
+        lo.overrides.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
+    }
+    cosim::load_result loaded = cosim::load_scenario_file(file, lo);
+    if (!loaded.ok()) {
+        for (const auto& d : loaded.errors) std::fprintf(stderr, "%s\n", d.to_string().c_str());
+        return exit_bad_input;
+    }
+    cosim::scenario sc = std::move(*loaded.value);
+    sc.traces.pcap.clear();
+    if (mode == trace_mode::pcap)
+        for (const auto& d : sc.network.devices) sc.traces.pcap.push_back(d.name);   // every port of every device
+    cosim::run_options ro;
+    ro.reports = false;
+    ro.out_dir = mode == trace_mode::pcap ? pcap_dir : "";
+    cosim::simulation sim(sc, ro);
+    const double wall1 = wall_now(), cpu1 = cpu_seconds_self();
+    std::ostream quiet(nullptr);
+    const cosim::run_report rep = sim.run(quiet);
+    const double wall2 = wall_now(), cpu2 = cpu_seconds_self();
+    std::uint64_t end_systems = 0;
+    for (const auto& d : sc.network.devices) end_systems += d.kind == cosim::device_kind::end_system;
+    std::fprintf(out, "simulated_s %.12g\nwall_s %.9g\ncpu_s %.9g\nsetup_wall_s %.9g\nsetup_cpu_s %.9g\n",
+                 static_cast<double>(rep.simulated) / ps_per_s, wall2 - wall1, cpu2 - cpu1, wall1 - wall0, cpu1 - cpu0);
+    std::fprintf(out, "delta_cycles %llu\nactivations %llu\nframe_hops %llu\nend_systems %llu\ndevices %llu\n",
+                 static_cast<unsigned long long>(rep.delta_cycles), static_cast<unsigned long long>(rep.activations),
+                 static_cast<unsigned long long>(rep.frame_hops), static_cast<unsigned long long>(end_systems),
+                 static_cast<unsigned long long>(sc.network.devices.size()));
+    return rep.interrupted ? exit_failure : exit_ok;
+}
+
+std::uint64_t directory_bytes(const std::string& dir) {
+    std::uint64_t n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+        if (e.is_regular_file(ec)) n += e.file_size(ec);
+    return n;
+}
+
+// ------------------------------------------------------------------------------ reporting
+
+std::string fixed(double v, int decimals) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(decimals) << v;
+    return o.str();
+}
+
+// Three significant digits, with k/M/G suffixes for large counts.
+std::string compact(double v) {
+    const char* suffix = "";
+    for (const char* s : {"k", "M", "G"}) {
+        if (std::fabs(v) < 1000) break;
+        v /= 1000;
+        suffix = s;
+    }
+    const int decimals = std::fabs(v) >= 100 ? 0 : std::fabs(v) >= 10 ? 1 : 2;
+    return fixed(v, decimals) + suffix;
+}
+
+void print_table(const bench_results& b, std::ostream& out) {
+    out << "Reference: bare SystemC kernel, timed notifications of one sc_event from an SC_METHOD: "
+        << compact(static_cast<double>(b.reference_notifications)) << " in " << fixed(b.reference_cpu_s, 3)
+        << " s CPU = " << compact(b.reference_rate()) << " events per CPU second (" << fixed(b.reference_wall_s, 3)
+        << " s wall)\n";
+    out << "Baseline peak RSS of a forked child: " << b.baseline_rss_kib << " KiB (subtracted for bytes/ES)\n\n";
+    const std::vector<std::string> head = {"case", "traces", "sim s", "wall s", "CPU s", "sim s/wall s", "delta cycles",
+                                           "activations", "frame-hops", "hops/CPU s", "x ref", "ns/hop", "peak RSS MiB",
+                                           "bytes/ES"};
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : b.runs) {
+        if (!r.ok) {
+            rows.push_back({r.case_name, to_string(r.mode), "FAILED: " + r.error});
+            continue;
+        }
+        rows.push_back({r.case_name, to_string(r.mode), fixed(r.simulated_s, 3), fixed(r.wall_s, 3), fixed(r.cpu_s, 3),
+                        fixed(r.sim_per_wall(), 1), compact(static_cast<double>(r.delta_cycles)),
+                        compact(static_cast<double>(r.activations)), compact(static_cast<double>(r.frame_hops)),
+                        compact(r.hops_per_cpu_s()), fixed(b.ratio(r), 3), fixed(r.cpu_ns_per_hop(), 0),
+                        fixed(static_cast<double>(r.peak_rss_kib) / 1024, 1),
+                        r.end_systems ? compact(b.bytes_per_es(r)) : "-"});
+    }
+    std::vector<std::size_t> w(head.size(), 0);
+    for (std::size_t i = 0; i < head.size(); ++i) w[i] = head[i].size();
+    for (const auto& row : rows)
+        if (row.size() == head.size())
+            for (std::size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
+    const auto line = [&](const std::vector<std::string>& row) {
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            if (i) out << "  ";
+            if (i < 2 || row.size() != head.size()) out << std::left << std::setw(static_cast<int>(w[i])) << row[i];
+            else out << std::right << std::setw(static_cast<int>(w[i])) << row[i];
+        }
+        out << std::right << "\n";
+    };
+    line(head);
+    for (const auto& row : rows) line(row);
+    out << "\nwall/CPU: the simulation run (sc_start and closing the traces), not loading and elaboration;\n"
+           "hops/CPU s and x ref: frame-hops per CPU second, and that over the reference rate; pcap: one\n"
+           "capture of every port of every device (the scenario's snap length).\n";
+}
+
+struct target_outcome {
+    std::string text;
+    std::optional<double> value;
+    bool at_least = true;
+    double limit = 0;
+    bool met() const { return value && (at_least ? *value >= limit : *value <= limit); }
+};
+
+std::vector<target_outcome> check_targets(const bench_results& b) {
+    std::vector<target_outcome> out;
+    for (const target& t : all_targets()) out.push_back({t.text, t.value(b), t.at_least, t.limit});
+    return out;
+}
+
+void print_targets(const std::vector<target_outcome>& ts, bool quick, std::ostream& out) {
+    out << "\nTargets (issue 7)" << (quick ? ", indicative only with --quick" : "") << ":\n";
+    int met = 0, missed = 0;
+    for (const auto& t : ts) {
+        if (!t.value) continue;
+        const bool ok = t.met();
+        (ok ? met : missed)++;
+        out << "  " << (ok ? "met    " : "MISSED ") << t.text << ": " << compact(*t.value) << " ("
+            << (t.at_least ? ">= " : "<= ") << compact(t.limit) << ")\n";
+    }
+    out << "  " << met << " met, " << missed << " missed";
+    const auto skipped = std::count_if(ts.begin(), ts.end(), [](const target_outcome& t) { return !t.value; });
+    if (skipped) out << ", " << skipped << " not evaluated (their cases did not run)";
+    out << "\n";
+}
+
+std::string json_string(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') q += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) continue;
+        q += c;
+    }
+    return q + "\"";
+}
+
+std::string json_number(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream o;
+    o << std::setprecision(10) << v;
+    return o.str();
+}
+
+void write_json(const bench_results& b, const std::vector<target_outcome>& ts, const std::string& path) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << "{\n  \"quick\": " << (b.quick ? "true" : "false") << ",\n";
+    out << "  \"reference\": {\"notifications\": " << b.reference_notifications
+        << ", \"cpu_s\": " << json_number(b.reference_cpu_s) << ", \"wall_s\": " << json_number(b.reference_wall_s)
+        << ", \"events_per_cpu_s\": " << json_number(b.reference_rate()) << "},\n";
+    out << "  \"baseline_rss_kib\": " << b.baseline_rss_kib << ",\n  \"runs\": [";
+    const char* sep = "\n";
+    for (const auto& r : b.runs) {
+        out << sep << "    {\"case\": " << json_string(r.case_name) << ", \"traces\": " << json_string(to_string(r.mode))
+            << ", \"ok\": " << (r.ok ? "true" : "false");
+        if (!r.ok) out << ", \"error\": " << json_string(r.error);
+        out << ", \"simulated_s\": " << json_number(r.simulated_s) << ", \"wall_s\": " << json_number(r.wall_s)
+            << ", \"cpu_s\": " << json_number(r.cpu_s) << ", \"setup_wall_s\": " << json_number(r.setup_wall_s)
+            << ", \"setup_cpu_s\": " << json_number(r.setup_cpu_s) << ", \"child_cpu_s\": " << json_number(r.child_cpu_s)
+            << ", \"simulated_s_per_wall_s\": " << json_number(r.sim_per_wall()) << ", \"delta_cycles\": " << r.delta_cycles
+            << ", \"activations\": " << r.activations << ", \"frame_hops\": " << r.frame_hops
+            << ", \"frame_hops_per_cpu_s\": " << json_number(r.hops_per_cpu_s())
+            << ", \"ratio_to_reference\": " << json_number(b.ratio(r)) << ", \"cpu_ns_per_frame_hop\": "
+            << json_number(r.cpu_ns_per_hop()) << ", \"peak_rss_kib\": " << r.peak_rss_kib
+            << ", \"end_systems\": " << r.end_systems << ", \"devices\": " << r.devices
+            << ", \"bytes_per_end_system\": " << json_number(b.bytes_per_es(r)) << ", \"pcap_bytes\": " << r.pcap_bytes
+            << "}";
+        sep = ",\n";
+    }
+    out << "\n  ],\n  \"targets\": [";
+    sep = "\n";
+    for (const auto& t : ts) {
+        out << sep << "    {\"target\": " << json_string(t.text) << ", \"value\": "
+            << (t.value ? json_number(*t.value) : std::string("null")) << ", \"limit\": " << json_number(t.limit)
+            << ", \"at_least\": " << (t.at_least ? "true" : "false") << ", \"met\": "
+            << (t.value ? (t.met() ? "true" : "false") : "null") << "}";
+        sep = ",\n";
+    }
+    out << "\n  ]\n}\n";
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+// The folder holding topologies/: the working directory, else the source tree above the build.
+std::string find_source_root() {
+    if (fs::is_directory("topologies")) return ".";
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+        for (const auto& up : {exe.parent_path().parent_path(), exe.parent_path()})
+            if (fs::is_directory(up / "topologies")) return up.string();
+    return ".";
+}
+
+} // namespace
+
+int cmd_bench(const std::vector<std::string>& args) {
+    po::options_description opts("Options of 'ttesim bench'");
+    opts.add_options()
+        ("help,h", "show this help")
+        ("quick", "short durations (a smoke test of the harness, e.g. in CI); targets are then indicative")
+        ("out,o", po::value<std::string>()->default_value("out/bench"), "directory for bench.json, bench.txt and scenarios/")
+        ("case,c", po::value<std::vector<std::string>>()->multitoken()->composing(),
+         "run only these cases (repeatable; default: all; see --list)")
+        ("list", "list the cases and exit")
+        ("keep-pcap", "keep the captures of the pcap runs under DIR/pcap/ (default: measured, then deleted)");
+    po::variables_map vm;
+    po::store(po::command_line_parser(args).options(opts).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+        std::cout << "Usage: ttesim bench [--quick] [--out DIR] [--case NAME...]\n\n"
+                     "Measures how fast the simulator runs on this machine. First the reference: the bare SystemC\n"
+                     "kernel's rate of timed notifications of one sc_event from an SC_METHOD. Then every case twice,\n"
+                     "with traces off and with a pcap capture on every port, each in a child process of its own.\n"
+                     "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles\n"
+                     "and process activations, frame-hops = frames crossing one link, frame-hops per CPU second and\n"
+                     "its ratio to the reference, peak RSS, bytes per end system) and whether the performance\n"
+                     "targets are met; writes DIR/bench.json (the same figures), DIR/bench.txt (the table) and the\n"
+                     "generated scale scenarios under DIR/scenarios/ (run one with 'ttesim run').\n\n"
+                     "A missed target is reported, not an error. Exit code 0 every run completed, 1 a run failed,\n"
+                     "2 bad usage (e.g. an unknown case). A full run takes about a minute; --quick a few seconds.\n\n"
+                  << opts << "\nExamples:\n  ttesim bench --out out/bench\n  ttesim bench --quick --case star_sync scale_16\n";
+        return exit_ok;
+    }
+    if (vm.count("list")) {
+        for (const auto& c : all_cases)
+            std::cout << std::left << std::setw(13) << c.name << std::right << std::setw(7)
+                      << fixed(static_cast<double>(c.duration) / ps_per_s, 1) << " s  " << c.about << "\n";
+        return exit_ok;
+    }
+    std::vector<bench_case> cases;
+    if (vm.count("case")) {
+        for (const auto& n : vm["case"].as<std::vector<std::string>>()) {
+            const auto it = std::find_if(all_cases.begin(), all_cases.end(), [&](const bench_case& c) { return c.name == n; });
+            if (it == all_cases.end()) {
+                std::cerr << "ttesim bench: unknown case '" << n << "' (see ttesim bench --list)\n";
+                return exit_bad_input;
+            }
+            cases.push_back(*it);
+        }
+    } else {
+        cases = all_cases;
+    }
+
+    bench_results b;
+    b.quick = vm.count("quick") > 0;
+    const bool keep_pcap = vm.count("keep-pcap") > 0;
+    const std::string out = vm["out"].as<std::string>();
+    std::error_code ec;
+    fs::create_directories(out + "/scenarios", ec);
+    if (ec) throw std::runtime_error("cannot create " + out + "/scenarios: " + ec.message());
+    const std::string root = find_source_root();
+
+    // Generated scenarios first, so that every run reads a file (and the user can rerun it).
+    std::map<std::string, std::string> files;
+    for (const auto& c : cases) {
+        const ps_t duration = b.quick ? c.quick_duration : c.duration;
+        if (c.scenario.rfind("scale:", 0) == 0) {
+            cosim::scale_network_options o;
+            o.end_systems = std::stoi(c.scenario.substr(6));
+            o.duration = duration;
+            const std::string path = out + "/scenarios/" + c.name + ".yaml";
+            std::ofstream f(path, std::ios::binary | std::ios::trunc);
+            f << cosim::scale_network_yaml(o);
+            if (!f) throw std::runtime_error("cannot write " + path);
+            files[c.name] = path;
+        } else {
+            files[c.name] = (fs::path(root) / c.scenario).string();
+        }
+    }
+
+    // The baseline: what a forked child weighs before it does anything.
+    b.baseline_rss_kib = run_in_child([](std::FILE*) { return exit_ok; }).max_rss_kib;
+    // The reference, first: about a second of kernel work (a tenth with --quick).
+    std::cerr << "bench: reference (bare kernel)\n";
+    const std::uint64_t notifications = b.quick ? 2'000'000 : 20'000'000;
+    const child_outcome ref = run_in_child([&](std::FILE* f) {
+        const cosim::kernel_reference_result r = cosim::run_kernel_reference(notifications);
+        std::fprintf(f, "notifications %llu\ncpu_s %.9g\nwall_s %.9g\n", static_cast<unsigned long long>(r.notifications),
+                     r.cpu_seconds, r.wall_seconds);
+        return exit_ok;
+    });
+    if (ref.status != exit_ok) {
+        std::cerr << "ttesim bench: the reference run failed (status " << ref.status << ")\n";
+        return exit_failure;
+    }
+    b.reference_notifications = count(ref, "notifications");
+    b.reference_cpu_s = number(ref, "cpu_s");
+    b.reference_wall_s = number(ref, "wall_s");
+
+    bool all_ok = true;
+    for (const auto& c : cases) {
+        const ps_t duration = b.quick ? c.quick_duration : c.duration;
+        for (trace_mode mode : {trace_mode::off, trace_mode::pcap}) {
+            std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
+                      << fixed(static_cast<double>(duration) / ps_per_s, 3) << " s simulated\n";
+            const std::string pcap_dir = out + "/pcap/" + c.name;
+            if (mode == trace_mode::pcap) {
+                fs::remove_all(pcap_dir, ec);
+                fs::create_directories(pcap_dir, ec);
+            }
+            const child_outcome o = run_in_child([&](std::FILE* f) {
+                return run_case_child(f, files[c.name], duration, c.sets, mode, pcap_dir);
+            });
+            run_result r;
+            r.case_name = c.name;
+            r.mode = mode;
+            r.ok = o.status == exit_ok && o.values.count("frame_hops");
+            if (!r.ok) r.error = "child exit status " + std::to_string(o.status);
+            r.simulated_s = number(o, "simulated_s");
+            r.wall_s = number(o, "wall_s");
+            r.cpu_s = number(o, "cpu_s");
+            r.setup_wall_s = number(o, "setup_wall_s");
+            r.setup_cpu_s = number(o, "setup_cpu_s");
+            r.child_cpu_s = o.cpu_s;
+            r.peak_rss_kib = o.max_rss_kib;
+            r.delta_cycles = count(o, "delta_cycles");
+            r.activations = count(o, "activations");
+            r.frame_hops = count(o, "frame_hops");
+            r.end_systems = count(o, "end_systems");
+            r.devices = count(o, "devices");
+            if (mode == trace_mode::pcap) {
+                r.pcap_bytes = directory_bytes(pcap_dir);
+                if (!keep_pcap) fs::remove_all(pcap_dir, ec);
+            }
+            all_ok = all_ok && r.ok;
+            b.runs.push_back(r);
+        }
+    }
+    if (!keep_pcap) fs::remove(out + "/pcap", ec);   // only if empty
+
+    const auto ts = check_targets(b);
+    std::ostringstream text;
+    print_table(b, text);
+    print_targets(ts, b.quick, text);
+    std::cout << text.str();
+    std::ofstream(out + "/bench.txt", std::ios::binary | std::ios::trunc) << text.str();
+    write_json(b, ts, out + "/bench.json");
+    std::cout << "written: " << out << "/bench.json, " << out << "/bench.txt\n";
+    return all_ok ? exit_ok : exit_failure;
+}
+
+} // namespace tte::app
