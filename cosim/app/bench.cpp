@@ -1,6 +1,7 @@
 // ttesim bench: see bench.h and the "Performance and cost model" section of README.md.
 #include "cosim/app/bench.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/wait.h>
@@ -28,6 +29,7 @@
 #include "cosim/bench/scale_network.h"
 #include "cosim/elab/simulation.h"
 #include "cosim/scenario/loader.h"
+#include "cosim/scenario/units.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
@@ -90,6 +92,9 @@ struct run_result {
     double setup_wall_s = 0, setup_cpu_s = 0;   // loading and elaboration
     double child_cpu_s = 0;                     // whole child (wait4)
     long peak_rss_kib = 0;                      // whole child (wait4)
+    long rss_loaded_kib = 0, rss_elaborated_kib = 0, rss_end_kib = 0;   // RSS after each phase
+    long load_peak_rss_kib = 0;                 // peak while loading (yaml-cpp tree), before the reset
+    bool peak_reset = false;                    // peak_rss_kib excludes loading
     std::uint64_t delta_cycles = 0, activations = 0, frame_hops = 0, pcap_bytes = 0;
     std::uint64_t end_systems = 0, devices = 0;
 
@@ -191,6 +196,37 @@ double cpu_seconds_self() {
            static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
+// Resident set size now, KiB (/proc/self/statm), to see what loading and elaboration keep.
+long rss_now_kib() {
+    long pages = 0, resident = 0;
+    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+        if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+        std::fclose(f);
+    }
+    return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Peak RSS so far, KiB (VmHWM of /proc/self/status).
+long peak_rss_now_kib() {
+    long kib = 0;
+    if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+        char line[256];
+        while (std::fgets(line, sizeof line, f))
+            if (std::sscanf(line, "VmHWM: %ld kB", &kib) == 1) break;
+        std::fclose(f);
+    }
+    return kib;
+}
+
+// Resets the peak RSS to the current RSS (Linux >= 4.0), so that wait4's ru_maxrss tells
+// the peak of what follows. False if the kernel refuses.
+bool reset_peak_rss() {
+    std::FILE* f = std::fopen("/proc/self/clear_refs", "w");
+    if (!f) return false;
+    const bool ok = std::fputs("5", f) >= 0;
+    return std::fclose(f) == 0 && ok;
+}
+
 double wall_now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -282,6 +318,13 @@ int run_case_child(std::FILE* out, const std::string& file, ps_t duration, const
         return exit_bad_input;
     }
     cosim::scenario sc = std::move(*loaded.value);
+    loaded = {};
+    // The loader's YAML tree is gone; give its memory back and measure the simulation's own
+    // peak (elaboration and run) from here on. The loader's peak is reported apart.
+    const long load_peak = peak_rss_now_kib();
+    malloc_trim(0);
+    const bool peak_reset = reset_peak_rss();
+    const long rss_loaded = rss_now_kib();
     sc.traces.pcap.clear();
     if (mode == trace_mode::pcap)
         for (const auto& d : sc.network.devices) sc.traces.pcap.push_back(d.name);   // every port of every device
@@ -289,10 +332,13 @@ int run_case_child(std::FILE* out, const std::string& file, ps_t duration, const
     ro.reports = false;
     ro.out_dir = mode == trace_mode::pcap ? pcap_dir : "";
     cosim::simulation sim(sc, ro);
+    const long rss_elaborated = rss_now_kib();
     const double wall1 = wall_now(), cpu1 = cpu_seconds_self();
     std::ostream quiet(nullptr);
     const cosim::run_report rep = sim.run(quiet);
     const double wall2 = wall_now(), cpu2 = cpu_seconds_self();
+    std::fprintf(out, "rss_loaded_kib %ld\nrss_elaborated_kib %ld\nrss_end_kib %ld\nload_peak_rss_kib %ld\npeak_reset %d\n",
+                 rss_loaded, rss_elaborated, rss_now_kib(), load_peak, peak_reset ? 1 : 0);
     std::uint64_t end_systems = 0;
     for (const auto& d : sc.network.devices) end_systems += d.kind == cosim::device_kind::end_system;
     std::fprintf(out, "simulated_s %.12g\nwall_s %.9g\ncpu_s %.9g\nsetup_wall_s %.9g\nsetup_cpu_s %.9g\n",
@@ -370,6 +416,8 @@ void print_table(const bench_results& b, std::ostream& out) {
     line(head);
     for (const auto& row : rows) line(row);
     out << "\nwall/CPU: the simulation run (sc_start and closing the traces), not loading and elaboration;\n"
+           "peak RSS: elaboration and run (the loader's peak, its YAML tree freed and trimmed first, is in\n"
+           "bench.json as load_peak_rss_kib); bytes/ES: peak RSS above the baseline, per end system;\n"
            "hops/CPU s and x ref: frame-hops per CPU second, and that over the reference rate; pcap: one\n"
            "capture of every port of every device (the scenario's snap length).\n";
 }
@@ -442,6 +490,9 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"frame_hops_per_cpu_s\": " << json_number(r.hops_per_cpu_s())
             << ", \"ratio_to_reference\": " << json_number(b.ratio(r)) << ", \"cpu_ns_per_frame_hop\": "
             << json_number(r.cpu_ns_per_hop()) << ", \"peak_rss_kib\": " << r.peak_rss_kib
+            << ", \"rss_loaded_kib\": " << r.rss_loaded_kib << ", \"rss_elaborated_kib\": " << r.rss_elaborated_kib
+            << ", \"rss_end_kib\": " << r.rss_end_kib << ", \"load_peak_rss_kib\": " << r.load_peak_rss_kib
+            << ", \"peak_excludes_loading\": " << (r.peak_reset ? "true" : "false")
             << ", \"end_systems\": " << r.end_systems << ", \"devices\": " << r.devices
             << ", \"bytes_per_end_system\": " << json_number(b.bytes_per_es(r)) << ", \"pcap_bytes\": " << r.pcap_bytes
             << "}";
@@ -481,6 +532,8 @@ int cmd_bench(const std::vector<std::string>& args) {
         ("out,o", po::value<std::string>()->default_value("out/bench"), "directory for bench.json, bench.txt and scenarios/")
         ("case,c", po::value<std::vector<std::string>>()->multitoken()->composing(),
          "run only these cases (repeatable; default: all; see --list)")
+        ("duration,d", po::value<std::string>(), "simulate every case for this long instead, e.g. '200 ms' (profiling)")
+        ("traces", po::value<std::string>()->default_value("both"), "which runs of each case: off, pcap or both")
         ("list", "list the cases and exit")
         ("keep-pcap", "keep the captures of the pcap runs under DIR/pcap/ (default: measured, then deleted)");
     po::variables_map vm;
@@ -523,6 +576,26 @@ int cmd_bench(const std::vector<std::string>& args) {
 
     bench_results b;
     b.quick = vm.count("quick") > 0;
+    std::optional<ps_t> duration_override;
+    if (vm.count("duration")) {
+        const auto d = cosim::parse_time(vm["duration"].as<std::string>(), false);
+        if (!d) {
+            std::cerr << "ttesim bench: --duration: " << d.error << "\n";
+            return exit_bad_input;
+        }
+        duration_override = *d;
+    }
+    std::vector<trace_mode> modes;
+    const std::string traces = vm["traces"].as<std::string>();
+    if (traces == "off" || traces == "both") modes.push_back(trace_mode::off);
+    if (traces == "pcap" || traces == "both") modes.push_back(trace_mode::pcap);
+    if (modes.empty()) {
+        std::cerr << "ttesim bench: --traces must be off, pcap or both, got '" << traces << "'\n";
+        return exit_bad_input;
+    }
+    const auto duration_of = [&](const bench_case& c) {
+        return duration_override ? *duration_override : b.quick ? c.quick_duration : c.duration;
+    };
     const bool keep_pcap = vm.count("keep-pcap") > 0;
     const std::string out = vm["out"].as<std::string>();
     std::error_code ec;
@@ -533,7 +606,7 @@ int cmd_bench(const std::vector<std::string>& args) {
     // Generated scenarios first, so that every run reads a file (and the user can rerun it).
     std::map<std::string, std::string> files;
     for (const auto& c : cases) {
-        const ps_t duration = b.quick ? c.quick_duration : c.duration;
+        const ps_t duration = duration_of(c);
         if (c.scenario.rfind("scale:", 0) == 0) {
             cosim::scale_network_options o;
             o.end_systems = std::stoi(c.scenario.substr(6));
@@ -549,7 +622,11 @@ int cmd_bench(const std::vector<std::string>& args) {
     }
 
     // The baseline: what a forked child weighs before it does anything.
-    b.baseline_rss_kib = run_in_child([](std::FILE*) { return exit_ok; }).max_rss_kib;
+    b.baseline_rss_kib = run_in_child([](std::FILE*) {
+                             malloc_trim(0);
+                             reset_peak_rss();
+                             return exit_ok;
+                         }).max_rss_kib;
     // The reference, first: about a second of kernel work (a tenth with --quick).
     std::cerr << "bench: reference (bare kernel)\n";
     const std::uint64_t notifications = b.quick ? 2'000'000 : 20'000'000;
@@ -569,8 +646,8 @@ int cmd_bench(const std::vector<std::string>& args) {
 
     bool all_ok = true;
     for (const auto& c : cases) {
-        const ps_t duration = b.quick ? c.quick_duration : c.duration;
-        for (trace_mode mode : {trace_mode::off, trace_mode::pcap}) {
+        const ps_t duration = duration_of(c);
+        for (trace_mode mode : modes) {
             std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
                       << fixed(static_cast<double>(duration) / ps_per_s, 3) << " s simulated\n";
             const std::string pcap_dir = out + "/pcap/" + c.name;
@@ -593,6 +670,11 @@ int cmd_bench(const std::vector<std::string>& args) {
             r.setup_cpu_s = number(o, "setup_cpu_s");
             r.child_cpu_s = o.cpu_s;
             r.peak_rss_kib = o.max_rss_kib;
+            r.rss_loaded_kib = static_cast<long>(count(o, "rss_loaded_kib"));
+            r.rss_elaborated_kib = static_cast<long>(count(o, "rss_elaborated_kib"));
+            r.rss_end_kib = static_cast<long>(count(o, "rss_end_kib"));
+            r.load_peak_rss_kib = static_cast<long>(count(o, "load_peak_rss_kib"));
+            r.peak_reset = count(o, "peak_reset") == 1;
             r.delta_cycles = count(o, "delta_cycles");
             r.activations = count(o, "activations");
             r.frame_hops = count(o, "frame_hops");
