@@ -1,10 +1,29 @@
 #include "ttethernet/clock/local_clock.h"
 
+#include <cmath>
+
 namespace tte {
 
+// local = base_local + trunc(elapsed * (1e9 + drift) / 1e9). Every frame and action converts
+// times, so this avoids the 128-bit division (a libgcc call): with elapsed = q * 1e9 + r,
+// elapsed * drift / 1e9 = q * drift + r * drift / 1e9, where r * drift fits 64 bits because
+// |drift| < 1e9 ppb (the loader's bound). The result is rounded as before: towards zero,
+// i.e. down for elapsed >= 0 and up for elapsed < 0 (the rate 1e9 + drift is positive).
 ps_t local_clock::raw_local_at(ps_t sim) const {
-    const __int128 elapsed = sim - base_sim_;
-    return base_local_ + static_cast<ps_t>(elapsed * (billion + drift_ppb_) / billion);
+    const ps_t elapsed = sim - base_sim_;
+    if (drift_ppb_ == 0) return base_local_ + elapsed;
+    if (drift_ppb_ <= -billion || drift_ppb_ >= billion) {
+        const __int128 e = elapsed;
+        return base_local_ + static_cast<ps_t>(e * (billion + drift_ppb_) / billion);
+    }
+    const ps_t q = elapsed / billion;
+    const ps_t rd = (elapsed % billion) * drift_ppb_;
+    ps_t frac = rd / billion;   // truncated; adjust to floor (elapsed >= 0) or ceiling (< 0)
+    if (rd % billion != 0) {
+        if (elapsed >= 0 && rd < 0) --frac;
+        if (elapsed < 0 && rd > 0) ++frac;
+    }
+    return base_local_ + elapsed + q * drift_ppb_ + frac;
 }
 
 ps_t local_clock::local_at(ps_t sim) const {
@@ -20,12 +39,17 @@ ps_t local_clock::sim_at(ps_t local) const {
         const ps_t q = local >= 0 ? (local + tick_ - 1) / tick_ : -((-local) / tick_);
         local = q * tick_;
     }
-    const __int128 span = local - base_local_;
+    const ps_t span = local - base_local_;
+    if (drift_ppb_ == 0) return base_sim_ + span;   // raw_local_at(base_sim + span) == local exactly
+    // Ceiling division q = ceil(span * 1e9 / rate), so the returned instant is the first at
+    // which local time has been reached: estimated in long double (within one of the exact
+    // value), then corrected with exact 128-bit products, which need no division.
+    const __int128 target = static_cast<__int128>(span) * billion;
     const __int128 rate = billion + drift_ppb_;
-    // Ceiling division, so the returned instant is the first at which local time has been reached.
-    __int128 q = span * billion / rate;
-    if (q * rate < span * billion) ++q;
-    ps_t sim = base_sim_ + static_cast<ps_t>(q);
+    auto q = static_cast<ps_t>(std::ceil(static_cast<long double>(span) * billion / static_cast<long double>(rate)));
+    while (static_cast<__int128>(q) * rate < target) ++q;
+    while (static_cast<__int128>(q - 1) * rate >= target) --q;
+    ps_t sim = base_sim_ + q;
     while (raw_local_at(sim) < local) ++sim;   // guard against truncation in raw_local_at
     return sim;
 }
@@ -33,12 +57,14 @@ ps_t local_clock::sim_at(ps_t local) const {
 void local_clock::correct(ps_t sim, ps_t delta) {
     base_local_ = raw_local_at(sim) + delta;
     base_sim_ = sim;
+    ++version_;
 }
 
 void local_clock::set_drift(ps_t sim, std::int64_t drift_ppb) {
     base_local_ = raw_local_at(sim);
     base_sim_ = sim;
     drift_ppb_ = drift_ppb;
+    ++version_;
 }
 
 } // namespace tte

@@ -30,6 +30,8 @@ class local_clock {
     void set_drift(ps_t sim, std::int64_t drift_ppb);
     std::int64_t drift_ppb() const { return drift_ppb_; }
     ps_t tick() const { return tick_; }
+    // Changes with every correct() and set_drift(): times converted before are stale.
+    std::uint64_t version() const { return version_; }
 
   private:
     static constexpr std::int64_t billion = 1'000'000'000;
@@ -37,6 +39,7 @@ class local_clock {
     ps_t base_local_ = 0;
     std::int64_t drift_ppb_ = 0;
     ps_t tick_ = 1;
+    std::uint64_t version_ = 0;
     // The unquantised local time (ps) at `sim`.
     ps_t raw_local_at(ps_t sim) const;
 };

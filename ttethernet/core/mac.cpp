@@ -13,18 +13,10 @@ mac_address mac_address::from_u64(std::uint64_t v) {
     return m;
 }
 
-std::uint64_t mac_address::to_u64() const {
-    std::uint64_t v = 0;
-    for (auto b : bytes) v = (v << 8) | b;
-    return v;
-}
-
 mac_address mac_address::critical(std::uint32_t ct_marker, std::uint16_t ct_id) {
     return from_u64((static_cast<std::uint64_t>(ct_marker) << 16) | ct_id);
 }
 
-std::uint32_t mac_address::marker_field() const { return static_cast<std::uint32_t>(to_u64() >> 16); }
-std::uint16_t mac_address::ct_id_field() const { return static_cast<std::uint16_t>(to_u64() & 0xffff); }
 
 std::string mac_address::to_string() const {
     char buf[18];

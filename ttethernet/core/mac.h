@@ -13,21 +13,26 @@ struct mac_address {
     std::array<std::uint8_t, 6> bytes{};
 
     static mac_address from_u64(std::uint64_t v);
-    std::uint64_t to_u64() const;
+    // Inline: every frame is classified (CT marker, CT-ID) and compared at every hop.
+    std::uint64_t to_u64() const {
+        return (std::uint64_t{bytes[0]} << 40) | (std::uint64_t{bytes[1]} << 32) | (std::uint64_t{bytes[2]} << 24) |
+               (std::uint64_t{bytes[3]} << 16) | (std::uint64_t{bytes[4]} << 8) | std::uint64_t{bytes[5]};
+    }
     static mac_address critical(std::uint32_t ct_marker, std::uint16_t ct_id);
     static mac_address broadcast() { return from_u64(0xffffffffffffULL); }
 
-    std::uint32_t marker_field() const;
-    std::uint16_t ct_id_field() const;
+    std::uint32_t marker_field() const { return static_cast<std::uint32_t>(to_u64() >> 16); }
+    std::uint16_t ct_id_field() const { return static_cast<std::uint16_t>(to_u64() & 0xffff); }
     bool is_multicast() const { return (bytes[0] & 1) != 0; }
 
     // "0A-00-00-00-00-01" (also accepts ':' separators when parsing).
     std::string to_string() const;
     static std::optional<mac_address> parse(std::string_view text);
 
-    friend bool operator==(const mac_address& a, const mac_address& b) { return a.bytes == b.bytes; }
+    // Big-endian packing keeps the byte-wise order; no memcmp call for six bytes.
+    friend bool operator==(const mac_address& a, const mac_address& b) { return a.to_u64() == b.to_u64(); }
     friend bool operator!=(const mac_address& a, const mac_address& b) { return !(a == b); }
-    friend bool operator<(const mac_address& a, const mac_address& b) { return a.bytes < b.bytes; }
+    friend bool operator<(const mac_address& a, const mac_address& b) { return a.to_u64() < b.to_u64(); }
 };
 
 // CT classification rule of as6802.md §1.1.

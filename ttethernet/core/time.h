@@ -47,6 +47,8 @@ constexpr ps_t frame_slot_time(std::uint32_t frame_bytes, std::uint64_t rate_bps
 inline sc_core::sc_time to_sc(ps_t t) {
     return sc_core::sc_time::from_value(static_cast<sc_dt::uint64>(t));
 }
-inline ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_time_stamp().value()); }
+// sc_time_stamp() is a library call; the simcontext's time_stamp() is inline, and the
+// model asks for the time several times per frame.
+inline ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_get_curr_simcontext()->time_stamp().value()); }
 
 } // namespace tte

@@ -87,9 +87,16 @@ void egress_port::service() {
     try_start();
 }
 
-ps_t egress_port::free_until(ps_t now, ps_t& resume) const {
+ps_t egress_port::free_until(ps_t now, ps_t& resume) {
     resume = never;
     if (params_.policy != integration_policy::timely_block || params_.tt_slots.empty()) return never;
+    // The first reservation that has not ended stays the same until it ends (the clock being
+    // monotone): reuse it. Inside it (local time >= its start, i.e. now >= its sim start)
+    // there is no room at all.
+    if (next_tt_.clock_version == clock_.version() && now < next_tt_.end) {
+        resume = next_tt_.end;
+        return now >= next_tt_.start ? now : next_tt_.start;
+    }
     const ps_t cycle = params_.cluster_cycle;
     const ps_t local = clock_.local_at(now);
     const ps_t cycle_start = local - local % cycle;
@@ -107,9 +114,12 @@ ps_t egress_port::free_until(ps_t now, ps_t& resume) const {
         next_start = cycle_start + it->start;
         next_end = next_start + it->length;
     }
-    resume = clock_.sim_at(next_end);
+    next_tt_.clock_version = clock_.version();
+    next_tt_.start = clock_.sim_at(next_start);
+    next_tt_.end = clock_.sim_at(next_end);
+    resume = next_tt_.end;
     if (next_start <= local) return now;   // inside a reservation: no room at all
-    return clock_.sim_at(next_start);
+    return next_tt_.start;
 }
 
 void egress_port::try_start() {

@@ -104,7 +104,7 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     bool has_pending() const;
     // End (sim time) of the free gap before the next TT reservation at `now`; `resume` gets
     // the instant the port may reconsider when the gap is too short.
-    ps_t free_until(ps_t now, ps_t& resume) const;
+    ps_t free_until(ps_t now, ps_t& resume);
     // The link delivers a frame at its last bit.
     void b_transport(eth_transaction& txn, sc_core::sc_time& delay) override;
     // A PCF leaving: add its residence time in this device and the static delay of the
@@ -133,6 +133,14 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     ps_t current_first_ = 0;
     ps_t current_last_bit_ = 0;
     std::uint64_t current_tc_before_ = 0;   // PCF transparent clock before this transmission
+
+    // The next TT reservation in simulation time, as free_until() found it: valid while the
+    // clock is unchanged and until the reservation ends (every frame asks for it).
+    struct next_reservation {
+        std::uint64_t clock_version = ~std::uint64_t{0};
+        ps_t start = 0, end = -1;   // sim time of its first instant and of its end
+    };
+    next_reservation next_tt_;
 
     sc_core::sc_event wake_;
     ps_t armed_at_ = never;

@@ -4,7 +4,8 @@
 // event match and whose guard holds is taken. The table prints itself as Markdown.
 //
 // A guard may explain itself: it writes the reason for the state change ("compressed IN
-// popcount 6 >= 6") into `why` when it holds. Rows without a guard use guard_text.
+// popcount 6 >= 6") into `why` when it holds. Rows without a guard use guard_text; rows
+// that stay in their state leave `why` empty unless their guard wrote it.
 #include <cstddef>
 #include <string>
 
@@ -35,7 +36,9 @@ const transition<Role, Event, Input>* find_transition(const transition<Role, Eve
         if (row.from != state || row.event != event) continue;
         why.clear();
         if (row.guard && !row.guard(role, in, why)) continue;
-        if (why.empty()) why = row.guard_text;
+        // The reason is only ever read for a state change; a "stay" row (the common case, every
+        // PCF and cyclic event in SYNC/STABLE) builds no string.
+        if (why.empty() && row.to != row.from) why = row.guard_text;
         return &row;
     }
     return nullptr;

@@ -65,5 +65,54 @@ TEST(local_clock, ticks_quantise_local_time) {
     EXPECT_EQ(c.sim_at(160'000), 160'000);
 }
 
+// The conversions avoid a 128-bit division; they must agree with the defining formulas
+// local = base + trunc(elapsed * (1e9 + drift) / 1e9) and sim_at = the earliest instant
+// reaching a local time, for drifts of both signs, corrections of both signs and elapsed
+// times up to 100 days, including instants before the last correction (where only the
+// formulas, not the earliest-instant property, are defined).
+TEST(local_clock, conversions_agree_with_the_defining_formulas) {
+    std::uint64_t x = 0x9e3779b97f4a7c15ULL;   // xorshift: a fixed, reproducible sequence
+    const auto next = [&] {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        return x;
+    };
+    for (std::int64_t ppb : {-999'999'999LL, -200'000LL, -7'777LL, -1LL, 1LL, 3LL, 50'000LL, 999'999'999LL}) {
+        local_clock c(ppb);
+        const ps_t base_sim = 123'456'789'012;
+        const ps_t step = -4'321'987;
+        c.correct(base_sim, step);
+        // base_local after the correction, from the formula itself.
+        const __int128 before = static_cast<__int128>(base_sim) * (1'000'000'000 + ppb) / 1'000'000'000;
+        const ps_t base_local = static_cast<ps_t>(before) + step;
+        for (int i = 0; i < 20000; ++i) {
+            const ps_t span = static_cast<ps_t>(next() % (100ULL * 86400 * ps_per_s)) >> (next() % 40);
+            const ps_t sim = (next() & 1) ? base_sim + span : base_sim - span;
+            const __int128 e = sim - base_sim;
+            const ps_t expect = base_local + static_cast<ps_t>(e * (1'000'000'000 + ppb) / 1'000'000'000);
+            ASSERT_EQ(c.local_at(sim), expect) << ppb << " " << sim;
+            // sim_at: q = ceil((local - base_local) * 1e9 / rate), then the first instant at
+            // which the formula reaches `local`; the earliest such instant after the correction.
+            const ps_t local = expect + static_cast<ps_t>(next() % 3) - 1;
+            const __int128 num = static_cast<__int128>(local - base_local) * 1'000'000'000;
+            const __int128 rate = 1'000'000'000 + ppb;
+            __int128 q = num / rate;
+            if (q * rate < num) ++q;
+            ps_t want = base_sim + static_cast<ps_t>(q);
+            const auto formula = [&](ps_t t) {
+                return base_local + static_cast<ps_t>(static_cast<__int128>(t - base_sim) * rate / 1'000'000'000);
+            };
+            while (formula(want) < local) ++want;
+            const ps_t t = c.sim_at(local);
+            ASSERT_EQ(t, want) << ppb << " " << local;
+            if (t > base_sim) {
+                ASSERT_GE(c.local_at(t), local) << ppb << " " << local;
+                ASSERT_LT(c.local_at(t - 1), local) << ppb << " " << local;
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace tte
