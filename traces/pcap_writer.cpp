@@ -13,6 +13,11 @@
 
 namespace tte::traces {
 
+// The 16-byte record header of the pcap format (libpcap's pcap_sf_pkthdr: seconds,
+// fraction — here nanoseconds —, captured length, original length; 32 bits each, in host
+// byte order as libpcap writes it).
+constexpr std::size_t record_header_bytes = 16;
+
 struct pcap_capture::record {
     ps_t timestamp = 0;           // first bit at the captured port
     std::uint64_t sequence = 0;   // insertion order, breaks timestamp ties
@@ -20,7 +25,9 @@ struct pcap_capture::record {
     const frame* source = nullptr;  // the frame object reported, to match on_abort
     bool is_transmit = false;
     std::uint32_t length = 0;
-    std::array<std::uint8_t, max_frame_bytes> bytes{};
+    // Header and frame bytes side by side, so that a record is one fwrite.
+    std::array<std::uint8_t, record_header_bytes + max_frame_bytes> raw{};
+    std::uint8_t* bytes() { return raw.data() + record_header_bytes; }
 };
 
 namespace {
@@ -52,13 +59,17 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, snaplen ? static_cast<int>(snaplen) : 65535,
                                                  PCAP_TSTAMP_PRECISION_NANO);
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
-    dumper_ = pcap_dump_open(pcap_, path.c_str());
+    // Our own FILE, so that it gets a larger buffer before libpcap writes the file header:
+    // fewer write() calls when every port of a large network is captured.
+    std::FILE* file = std::fopen(path.c_str(), "wb");
+    if (file) std::setvbuf(file, nullptr, _IOFBF, 64 * 1024);
+    dumper_ = file ? pcap_dump_fopen(pcap_, file) : nullptr;
     if (!dumper_) {
-        // libpcap's message already names the file, e.g. "x.pcap: No such file or directory".
-        const std::string reason = pcap_geterr(pcap_);
+        const std::string reason = file ? pcap_geterr(pcap_) : std::strerror(errno);
+        if (file) std::fclose(file);
         pcap_close(pcap_);
         pcap_ = nullptr;
-        throw std::runtime_error("pcap capture: cannot create " + path + ": " + reason);
+        throw std::runtime_error("pcap capture: cannot create " + path + ": " + path + ": " + reason);
     }
 }
 
@@ -145,7 +156,7 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     r->port = at;
     r->source = &f;
     r->is_transmit = is_transmit;
-    r->length = static_cast<std::uint32_t>(encode_frame_prefix(f, r->bytes.data(), snaplen_ ? snaplen_ : max_frame_bytes));
+    r->length = static_cast<std::uint32_t>(encode_frame_prefix(f, r->bytes(), snaplen_ ? snaplen_ : max_frame_bytes));
     heap_.push_back(r);
     std::push_heap(heap_.begin(), heap_.end(), later_than{});
 }
@@ -169,15 +180,17 @@ void pcap_capture::write_oldest() {
     free_.push_back(r);
 }
 
-void pcap_capture::write_record(const record& r) {
-    // Nanosecond pcap: tv_usec carries nanoseconds. Sub-nanosecond picoseconds are truncated.
+void pcap_capture::write_record(record& r) {
+    // Nanosecond pcap: the fraction field carries nanoseconds. Sub-nanosecond picoseconds are
+    // truncated. The bytes are what pcap_dump() writes (header, then the captured bytes), in
+    // one fwrite; like pcap_dump(), nothing is written once the stream is in error.
     const ps_t ns = r.timestamp / ps_per_ns;
-    pcap_pkthdr h{};
-    h.ts.tv_sec = static_cast<decltype(h.ts.tv_sec)>(ns / 1000000000);
-    h.ts.tv_usec = static_cast<decltype(h.ts.tv_usec)>(ns % 1000000000);
-    h.caplen = snaplen_ && r.length > snaplen_ ? snaplen_ : r.length;
-    h.len = r.length;
-    pcap_dump(reinterpret_cast<u_char*>(dumper_), &h, r.bytes.data());
+    const std::uint32_t header[4] = {static_cast<std::uint32_t>(static_cast<std::int32_t>(ns / 1000000000)),
+                                     static_cast<std::uint32_t>(ns % 1000000000),
+                                     snaplen_ && r.length > snaplen_ ? snaplen_ : r.length, r.length};
+    std::memcpy(r.raw.data(), header, record_header_bytes);
+    std::FILE* f = pcap_dump_file(dumper_);
+    if (!std::ferror(f)) std::fwrite(r.raw.data(), record_header_bytes + header[2], 1, f);
     last_written_ = r.timestamp;
     ++written_;
 }

@@ -80,7 +80,7 @@ class pcap_capture : public tte::network_observer {
     void advance(ps_t event_time);
     void write_older_than(ps_t limit);
     void write_oldest();
-    void write_record(const record& r);
+    void write_record(record& r);
     void check_file_error(const char* doing);
     void release_file();
     [[noreturn]] void fail(const std::string& reason);

@@ -7,16 +7,22 @@
 namespace tte {
 namespace {
 
-constexpr std::array<std::uint32_t, 256> make_crc_table() {
-    std::array<std::uint32_t, 256> t{};
+// CRC-32 (reflected, polynomial 0xedb88320) "slice by 8": table k holds the CRC of a byte
+// followed by k zero bytes, so eight bytes are folded in with eight look-ups and no
+// byte-serial dependency. Full-size pcap records compute one FCS per frame.
+using crc_tables = std::array<std::array<std::uint32_t, 256>, 8>;
+constexpr crc_tables make_crc_tables() {
+    crc_tables t{};
     for (std::uint32_t i = 0; i < 256; ++i) {
         std::uint32_t c = i;
         for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-        t[i] = c;
+        t[0][i] = c;
     }
+    for (std::size_t k = 1; k < 8; ++k)
+        for (std::size_t i = 0; i < 256; ++i) t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xff];
     return t;
 }
-constexpr auto crc_table = make_crc_table();
+constexpr crc_tables crc_table = make_crc_tables();
 
 void put16(std::uint8_t* p, std::uint16_t v) { p[0] = std::uint8_t(v >> 8); p[1] = std::uint8_t(v); }
 void put32(std::uint8_t* p, std::uint32_t v) { for (int i = 0; i < 4; ++i) p[i] = std::uint8_t(v >> (24 - 8 * i)); }
@@ -33,7 +39,13 @@ std::uint64_t get64(const std::uint8_t* p) {
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) {
     std::uint32_t c = 0xffffffffu;
-    for (std::size_t i = 0; i < n; ++i) c = crc_table[(c ^ data[i]) & 0xff] ^ (c >> 8);
+    const std::uint8_t* p = data;
+    for (; n >= 8; n -= 8, p += 8) {
+        c ^= std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
+        c = crc_table[7][c & 0xff] ^ crc_table[6][(c >> 8) & 0xff] ^ crc_table[5][(c >> 16) & 0xff] ^
+            crc_table[4][c >> 24] ^ crc_table[3][p[4]] ^ crc_table[2][p[5]] ^ crc_table[1][p[6]] ^ crc_table[0][p[7]];
+    }
+    for (; n > 0; --n, ++p) c = crc_table[0][(c ^ *p) & 0xff] ^ (c >> 8);
     return c ^ 0xffffffffu;
 }
 
