@@ -146,7 +146,11 @@ void latency_stats::on_transmit(port_id, const frame& f, ps_t, ps_t) { ++transmi
 void latency_stats::on_abort(port_id, const frame& f, ps_t, ps_t) { ++aborted_[index(f.cls)]; }
 
 void latency_stats::on_drop(port_id at, const frame& f, drop_reason why, ps_t) {
-    ++drops_[drop_key{static_cast<std::uint8_t>(f.cls), static_cast<std::uint8_t>(why), at.device}];
+    const auto cls = static_cast<std::uint8_t>(f.cls);
+    const auto reason = static_cast<std::uint8_t>(why);
+    std::uint64_t*& count = drop_index_[pack(cls, reason, at.device)];
+    if (!count) count = &drops_[drop_key{cls, reason, at.device}];
+    ++*count;
 }
 
 void latency_stats::on_deliver(std::uint16_t device, const frame& f, ps_t when) {
@@ -155,7 +159,10 @@ void latency_stats::on_deliver(std::uint16_t device, const frame& f, ps_t when) 
         ++no_source_tx_;
         return;
     }
-    flow_stats& s = flows_[flow_key{static_cast<std::uint8_t>(f.cls), f.vl, device}];
+    const auto cls = static_cast<std::uint8_t>(f.cls);
+    flow_stats*& slot = flow_index_[pack(cls, f.vl, device)];
+    if (!slot) slot = &flows_[flow_key{cls, f.vl, device}];
+    flow_stats& s = *slot;
     if (s.count == 0) {
         s.cls = f.cls;
         s.vl = f.vl;

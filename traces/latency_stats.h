@@ -23,6 +23,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 #include "ttethernet/core/observer.h"
@@ -89,9 +90,18 @@ class latency_stats : public tte::network_observer {
     static std::size_t index(traffic_class c) { return static_cast<std::size_t>(c); }
     std::string device_name(std::uint16_t device) const;
 
+    // (class, vl or reason, device) packed into one integer, for the hash look-ups below.
+    static std::uint64_t pack(std::uint8_t a, std::uint16_t b, std::uint16_t c) {
+        return std::uint64_t{a} << 32 | std::uint64_t{b} << 16 | c;
+    }
+
     network_names names_;
     std::map<flow_key, flow_stats> flows_;   // a map: reports come out in a fixed order
     std::map<drop_key, std::uint64_t> drops_;
+    // Every delivery and drop finds its entry here in O(1) rather than by a tree search;
+    // map nodes never move, so the pointers stay valid.
+    std::unordered_map<std::uint64_t, flow_stats*> flow_index_;
+    std::unordered_map<std::uint64_t, std::uint64_t*> drop_index_;
     std::array<std::uint64_t, traffic_class_count> transmitted_{};
     std::array<std::uint64_t, traffic_class_count> aborted_{};
     std::array<std::uint64_t, traffic_class_count> delivered_{};

@@ -101,7 +101,16 @@ void tte_device::arm_actions() {
 
 void tte_device::serve_actions() {
     ++activations_;
-    while (!heap_.empty() && heap_.front().local <= clock_.local_at(now_ps())) {
+    // The local time now, converted again only when an action has changed the clock.
+    const ps_t now = now_ps();
+    std::uint64_t clock_version = clock_.version();
+    ps_t local_now = clock_.local_at(now);
+    while (!heap_.empty()) {
+        if (clock_.version() != clock_version) {
+            clock_version = clock_.version();
+            local_now = clock_.local_at(now);
+        }
+        if (heap_.front().local > local_now) break;
         std::pop_heap(heap_.begin(), heap_.end(), later{});
         entry e = std::move(heap_.back());
         heap_.pop_back();

@@ -20,6 +20,9 @@ namespace tte {
 //           which follows a single outlier; we never drop fewer than the n = 5 row does.)
 // Averages round towards the earlier pit (whole ps). Throws std::invalid_argument if n = 0.
 ps_t fault_tolerant_value(std::vector<ps_t> pits, five_input_rule rule5, std::uint32_t faulty_sms = 1);
+// The same over pits[0..n), which are left as they are (sorted in a copy on the stack for up
+// to 64 inputs: no allocation per compression).
+ps_t fault_tolerant_value(const ps_t* pits, std::size_t n, five_input_rule rule5, std::uint32_t faulty_sms);
 
 // Output membership of a compressed PCF: the OR of the inputs' memberships.
 std::uint32_t membership_or(const std::vector<std::uint32_t>& memberships);
@@ -81,8 +84,8 @@ class compression_instance {
   private:
     compression_config cfg_;
     std::uint32_t ic_;
-    std::vector<ps_t> pits_;
-    std::vector<std::uint32_t> memberships_;
+    std::vector<ps_t> pits_;            // reserved once: one allocation per instance
+    std::uint32_t membership_ = 0;      // OR of the inputs' memberships
     ps_t window_start_;
     std::size_t inputs_at_window_start_ = 1;   // the opening PCF does not count as "further"
     std::uint32_t windows_ = 1;
