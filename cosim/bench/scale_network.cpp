@@ -79,19 +79,19 @@ std::string scale_network_yaml(const scale_network_options& o) {
     y << "name: scale_" << n << "\nduration: " << o.duration << " ps\nseed: " << o.seed << "\n\nnetwork:\n"
       << "  rate: 100 Mbit/s\n  cluster_cycle: 10 ms\n  integration_cycle: 1 ms\n  precision: 1 us\n"
       << "  clock: { min_ppm: 5 ppm, max_ppm: 50 ppm }\n";
-    // Thresholds: one SM per cluster; async ones at the SM count (see the header).
+    // Thresholds: one SM per cluster, so one bit is a full membership (see the header); the
+    // asynchronous ones keep their defaults.
     static const char* const sync_thresholds[] = {
         "sm_integrate_to_sync", "sm_integrate_to_wait", "sm_unsync_to_sync", "sm_unsync_to_tentative",
         "sm_tentative_to_sync", "sm_tentative_sync_sync", "sm_sync_sync", "sm_stable_sync",
         "cm_integrate_to_sync", "cm_integrate_to_wait", "cm_unsync_to_sync", "cm_unsync_to_tentative",
         "cm_wait_sync", "cm_tentative_to_sync", "cm_tentative_sync_sync", "cm_sync_sync", "cm_stable_sync",
         "sc_integrate_to_sync", "sc_sync_sync", "sc_stable_sync"};
-    static const char* const async_thresholds[] = {
-        "sm_tentative_sync_async", "sm_sync_async", "sm_stable_async", "sm_wait_async", "cm_tentative_sync_async",
-        "cm_sync_async", "cm_stable_async", "sc_sync_async", "sc_stable_async"};
-    y << "  sync:\n    relative_clique_detection: false\n    thresholds:\n";
+    // The derived max_transmission_delay is exactly one 1518 B slot + a PCF + propagation
+    // (128.85 us); a PCF that waits a whole BE frame is then rejected when the sender's clock
+    // runs fast (its residence, measured in local time, exceeds the real wait by up to 50 ppm).
+    y << "  sync:\n    max_transmission_delay: 130 us\n    thresholds:\n";
     for (const char* t : sync_thresholds) y << "      " << t << ": 1\n";
-    for (const char* t : async_thresholds) y << "      " << t << ": " << sms << "\n";
 
     y << "  devices:\n";
     for (int l = 0; l < leaves; ++l) y << "    - { name: " << leaf(l) << ", kind: switch, forwarding: static, sync: CM }\n";

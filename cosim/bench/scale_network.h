@@ -27,9 +27,8 @@
 // leaf's time base); RC and BE, which need no global time, cross the core. AS6802 has 32
 // membership bits: SM k (on leaf k, k < 32) is also linked to leaves k + 32, k + 64, k + 96
 // when they exist (an end system has at most 4 ports), so at most 2048 end systems. Each
-// CM sees one SM: every sync threshold is 1; the core, having no role, relays every CM's
-// PCFs to the other leaves, whose CMs see them out of schedule, so the async thresholds are
-// the number of SMs and relative clique detection is off.
+// CM sees one SM, so every threshold that asks for a synchronised membership is 1. The core
+// has no role and relays no CM's PCFs to another CM (tte_switch.h): the clusters stay apart.
 #include <string>
 
 #include "ttethernet/core/time.h"

@@ -216,6 +216,9 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
             plans[static_cast<std::size_t>(self)].ports.push_back(pp);
         }
     }
+    for (std::size_t i = 0; i < devs.size(); ++i)
+        for (const auto& p : plans[i].ports)
+            plans[i].sw.cm_peer.push_back(devs[static_cast<std::size_t>(p.peer_index)].sync == sync_role_kind::cm);
     plan_tt_traffic(s, plans);
     plan_rc_traffic(s, plans);
     plan_be_traffic(s, plans);

@@ -161,9 +161,11 @@ bool tte_device::take_pcf(std::uint16_t port, frame_ref& f, ps_t last_bit) {
     return true;
 }
 
-void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit) {
+void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit, const std::vector<bool>& cm_peer) {
+    const bool from_cm = in_port < cm_peer.size() && cm_peer[in_port];
     for (std::uint16_t p = 0; p < ports_.size(); ++p) {
         if (p == in_port) continue;
+        if (from_cm && p < cm_peer.size() && cm_peer[p]) continue;
         frame_ref copy = new_frame();
         copy->assign_fields(f);
         copy->residence_start = clock_.local_at(last_bit);

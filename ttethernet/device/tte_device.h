@@ -102,8 +102,10 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     // A received PCF: handed to the role at its permanence pit (true), or not a PCF for the
     // role (false: a switch without a role forwards it, an end system drops it).
     bool take_pcf(std::uint16_t port, frame_ref& f, ps_t last_bit);
-    // Forward a PCF unchanged but for its transparent clock, on every port but `in_port`.
-    void relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit);
+    // Forward a PCF unchanged but for its transparent clock, on every port but `in_port` —
+    // and, when it came from a CM (cm_peer[in_port]), on no port towards another CM.
+    // `cm_peer` (one flag per port: the device at the other end is a CM) may be empty.
+    void relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit, const std::vector<bool>& cm_peer = {});
 
     void drop(std::uint16_t port, const frame& f, drop_reason why);
     frame_ref new_frame() { return pool_.acquire(); }

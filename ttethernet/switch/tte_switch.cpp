@@ -27,7 +27,7 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
 void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {
     if (!powered()) return drop(in_port, *f, drop_reason::device_down);
     if (take_pcf(in_port, f, last_bit)) return;   // for this switch's CM role
-    if (f->ethertype == ethertype_pcf) return relay_pcf(in_port, *f, last_bit);   // no role: pass it on
+    if (f->ethertype == ethertype_pcf) return relay_pcf(in_port, *f, last_bit, params_.cm_peer);   // no role: pass it on
     const ps_t local = clock_.local_at(last_bit);
     if (!params_.ct.is_critical(f->dst)) {
         if (params_.learning) learn(f->src, in_port);

@@ -8,6 +8,11 @@
 // port, where the port shapes it to the VL's BAG again. BE: learning (or static)
 // forwarding after the technology latency, flooding unknown destinations.
 // Every frame not forwarded is reported as a drop with its reason.
+// PCFs: a switch with a synchronisation role hands them to the role; a switch without one
+// relays them on every other port, except that a PCF from a CM is not relayed to another
+// CM: a CM's compressed frames are for its SMs and SCs, and another CM would take them for
+// the INs of a foreign cluster (as6802.md §3.4: CMs compress the SMs' frames). This keeps
+// clusters joined by a plain switch (the leaves of a cascaded star) apart.
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -40,6 +45,7 @@ struct switch_params {
     std::vector<std::pair<mac_address, std::uint16_t>> static_table;   // used when !learning
     std::vector<sw_tt_vl> tt;
     std::vector<sw_rc_vl> rc;
+    std::vector<bool> cm_peer;   // per port: the device at the other end is a CM (PCF relay)
 };
 
 class tte_switch : public tte_device {

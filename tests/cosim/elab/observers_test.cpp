@@ -1,0 +1,70 @@
+// What a run reports without traces and what a device-scoped observer sees: frame-hops are
+// counted at the ports whatever is attached, and attach(o, device) passes o exactly the
+// hooks of that device.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cosim/elab/simulation.h"
+#include "cosim/scenario/loader.h"
+#include "tests/support/bench.h"
+#include "tests/support/test_paths.h"
+
+namespace tte::test {
+namespace {
+
+const char* const line = R"(
+name: line
+duration: 20 ms
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: s, kind: switch }
+    - { name: b, kind: end_system }
+  links:
+    - { ends: [a, s], length: 10 m }
+    - { ends: [s, b], length: 10 m }
+  virtual_links:
+    - { id: 10, class: TT, from: a, to: b, period: 1 ms, offset: 100 us, size: 64 B }
+    - { id: 11, class: RC, from: b, to: a, bag: 500 us, size: 128 B }
+  best_effort:
+    - { from: a, to: b, size: 1518 B, interval: 250 us }
+)";
+
+// Frames started in 20 ms, by hand: TT at 0.1 + k ms (k = 0..19), RC every 500 us from 0
+// (40), BE every 250 us from 0 (80), each over two hops. The last of each leaves the switch
+// before 20 ms: TT at 19.1 ms + 5.76 us wire + 50 ns + 8 us latency, RC at 19.5 ms + 10.88 us
+// + 50 ns + 8 us, BE at 19.75 ms + 122.08 us + 50 ns + 8 us = 19.880 ms (timely block only
+// delays the BE frames due at whole milliseconds, to 106.72 us after them).
+TEST(observers, frame_hops_are_counted_without_any_observer) {
+    cosim::load_result r = cosim::load_scenario_text(line, "line.yaml");
+    ASSERT_TRUE(r.ok());
+    cosim::scenario s = *r.value;
+    cosim::run_options ro;
+    ro.reports = false;   // nothing attached at all
+    cosim::simulation sim(s, ro);
+    std::ostream quiet(nullptr);
+    const cosim::run_report rep = sim.run(quiet);
+    EXPECT_EQ(sim.stats(), nullptr);
+    EXPECT_EQ(sim.sync(), nullptr);
+    EXPECT_EQ(rep.frame_hops, 2u * (20 + 40 + 80));
+}
+
+TEST(observers, a_device_scoped_observer_sees_only_its_device) {
+    bench b(line);
+    recorder at_switch;
+    const auto s = static_cast<std::uint16_t>(b.device("s"));
+    b.top().attach(&at_switch, s);
+    b.run();
+    ASSERT_FALSE(at_switch.transmits.empty());
+    for (const auto& t : at_switch.transmits) EXPECT_EQ(t.at.device, s);
+    EXPECT_TRUE(at_switch.deliveries.empty());   // deliveries happen at end systems
+    // It saw every transmission of the switch that the global recorder saw, and nothing else.
+    std::size_t of_switch = 0;
+    for (const auto& t : b.rec.transmits) of_switch += t.at.device == s;
+    EXPECT_EQ(at_switch.transmits.size(), of_switch);
+    EXPECT_EQ(b.top().frame_hops(), b.rec.transmits.size());
+}
+
+} // namespace
+} // namespace tte::test

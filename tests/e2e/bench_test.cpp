@@ -1,0 +1,97 @@
+// `ttesim bench --quick` as CI runs it: it completes, and bench.json holds the reference,
+// every case with traces off and with pcap on every port, and every target. No figure is
+// compared with a time limit here (the targets are the benchmark's business); the test
+// checks that the figures are complete and consistent with each other.
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "tests/e2e/e2e_support.h"
+
+namespace tte::test {
+namespace {
+
+TEST(bench, quick_run_writes_every_case_and_target) {
+    const std::string dir = scratch_dir("bench_quick");
+    std::string out;
+    ASSERT_EQ(ttesim("bench --quick --out '" + dir + "'", &out), 0) << out;
+    EXPECT_NE(out.find("Reference: bare SystemC kernel"), std::string::npos) << out;
+    EXPECT_NE(out.find("Targets (issue 7)"), std::string::npos) << out;
+    EXPECT_NE(read_file(dir + "/bench.txt").find("frame-hops"), std::string::npos);
+
+    const YAML::Node j = YAML::LoadFile(dir + "/bench.json");
+    EXPECT_TRUE(j["quick"].as<bool>());
+    const double ref = j["reference"]["events_per_cpu_s"].as<double>();
+    ASSERT_GT(ref, 0);
+    EXPECT_NEAR(ref, j["reference"]["notifications"].as<double>() / j["reference"]["cpu_s"].as<double>(), ref * 1e-6);
+
+    const std::set<std::string> cases = {"star", "star_sync", "sync_medium", "scale_16", "scale_128", "scale_1024"};
+    std::map<std::string, int> seen;
+    for (const auto& r : j["runs"]) {
+        const std::string name = r["case"].as<std::string>() + "/" + r["traces"].as<std::string>();
+        SCOPED_TRACE(name);
+        ++seen[name];
+        EXPECT_TRUE(r["ok"].as<bool>());
+        const double hops = r["frame_hops"].as<double>(), cpu = r["cpu_s"].as<double>();
+        EXPECT_GT(hops, 0);
+        EXPECT_GT(cpu, 0);
+        EXPECT_GT(r["wall_s"].as<double>(), 0);
+        EXPECT_GT(r["simulated_s"].as<double>(), 0);
+        EXPECT_GT(r["delta_cycles"].as<double>(), 0);
+        EXPECT_GT(r["activations"].as<double>(), 0);
+        EXPECT_GT(r["peak_rss_kib"].as<double>(), 0);
+        EXPECT_GT(r["end_systems"].as<double>(), 0);
+        EXPECT_NEAR(r["frame_hops_per_cpu_s"].as<double>(), hops / cpu, hops / cpu * 1e-6);
+        EXPECT_NEAR(r["ratio_to_reference"].as<double>(), hops / cpu / ref, hops / cpu / ref * 1e-6);
+        EXPECT_NEAR(r["simulated_s_per_wall_s"].as<double>(),
+                    r["simulated_s"].as<double>() / r["wall_s"].as<double>(), 1e-6 * r["simulated_s_per_wall_s"].as<double>());
+        if (r["traces"].as<std::string>() == "pcap") {
+            EXPECT_GT(r["pcap_bytes"].as<double>(), 0);
+        } else {
+            EXPECT_EQ(r["pcap_bytes"].as<double>(), 0);
+        }
+    }
+    for (const auto& c : cases) {
+        for (const char* mode : {"off", "pcap"}) EXPECT_EQ(seen[c + "/" + mode], 1) << c << "/" << mode;
+    }
+    EXPECT_EQ(seen.size(), 2 * cases.size());
+    // The same case simulates the same traffic with and without captures.
+    std::map<std::string, double> hops_off;
+    for (const auto& r : j["runs"])
+        if (r["traces"].as<std::string>() == "off") hops_off[r["case"].as<std::string>()] = r["frame_hops"].as<double>();
+    for (const auto& r : j["runs"]) {
+        if (r["traces"].as<std::string>() != "pcap") continue;
+        EXPECT_EQ(r["frame_hops"].as<double>(), hops_off[r["case"].as<std::string>()]) << r["case"].as<std::string>();
+    }
+
+    // Every target was evaluated (all its cases ran) and carries a verdict.
+    ASSERT_GE(j["targets"].size(), 6u + cases.size());
+    for (const auto& t : j["targets"]) {
+        SCOPED_TRACE(t["target"].as<std::string>());
+        ASSERT_FALSE(t["value"].IsNull());
+        const double v = t["value"].as<double>(), limit = t["limit"].as<double>();
+        EXPECT_EQ(t["met"].as<bool>(), t["at_least"].as<bool>() ? v >= limit : v <= limit);
+    }
+    // The generated scenarios stay for the user to rerun; the captures are gone.
+    EXPECT_TRUE(std::filesystem::exists(dir + "/scenarios/scale_1024.yaml"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/pcap"));
+}
+
+TEST(bench, usage_errors_exit_two) {
+    std::string out;
+    EXPECT_EQ(ttesim("bench --case no_such_case --out '" + scratch_dir("bench_usage") + "'", &out), 2);
+    EXPECT_NE(out.find("unknown case 'no_such_case'"), std::string::npos) << out;
+    EXPECT_EQ(ttesim("bench --traces sometimes", &out), 2);
+    EXPECT_EQ(ttesim("bench --help", &out), 0);
+    EXPECT_NE(out.find("--quick"), std::string::npos) << out;
+    EXPECT_EQ(ttesim("bench --list", &out), 0);
+    EXPECT_NE(out.find("scale_1024"), std::string::npos) << out;
+}
+
+} // namespace
+} // namespace tte::test
