@@ -4,6 +4,7 @@
 //   ttesim check FILE...
 //   ttesim delays A.pcap [B.pcap] [--csv FILE]
 //   ttesim validate [SUITE...] [--out DIR]
+//   ttesim bench [--quick] [--out DIR] [--case NAME...]
 //
 // Exit codes: 0 success, 1 runtime failure (or interrupted run), 2 bad input (command line
 // or scenario file).
@@ -19,6 +20,7 @@
 #include <systemc>
 
 #include "cosim/app/compare.h"
+#include "cosim/app/bench.h"
 #include "cosim/app/validate.h"
 #include "cosim/elab/simulation.h"
 #include "cosim/scenario/loader.h"
@@ -48,6 +50,7 @@ const char* const overview =
     "  compare FILE...\n"
     "                run several plant scenarios (e.g. the ACC variants) and compare their\n"
     "                control performance in one table and overlay plots\n"
+    "  bench         measure simulation speed against the bare kernel (table + JSON)\n"
     "\n"
     "Run 'ttesim <command> --help' for the options of a command.\n"
     "Scenario files are described in topologies/README.md; try: ttesim run topologies/star.yaml\n"
@@ -228,6 +231,7 @@ int sc_main(int argc, char* argv[]) {
         if (command == "delays") return cmd_delays(args);
         if (command == "validate") return app::cmd_validate(args, argv[0]);
         if (command == "compare") return app::cmd_compare(args, argv[0]);
+        if (command == "bench") return app::cmd_bench(args);
         std::cerr << "ttesim: unknown command '" << command << "'\n\n" << overview;
         return exit_bad_input;
     } catch (const po::error& e) {

@@ -47,6 +47,12 @@ std::uint64_t tte_device::activations() const {
     return n;
 }
 
+std::uint64_t tte_device::transmissions() const {
+    std::uint64_t n = 0;
+    for (const auto& p : ports_) n += p->transmissions();
+    return n;
+}
+
 // --- power and faults --------------------------------------------------------------------
 
 void tte_device::start_of_simulation() {
@@ -95,7 +101,16 @@ void tte_device::arm_actions() {
 
 void tte_device::serve_actions() {
     ++activations_;
-    while (!heap_.empty() && heap_.front().local <= clock_.local_at(now_ps())) {
+    // The local time now, converted again only when an action has changed the clock.
+    const ps_t now = now_ps();
+    std::uint64_t clock_version = clock_.version();
+    ps_t local_now = clock_.local_at(now);
+    while (!heap_.empty()) {
+        if (clock_.version() != clock_version) {
+            clock_version = clock_.version();
+            local_now = clock_.local_at(now);
+        }
+        if (heap_.front().local > local_now) break;
         std::pop_heap(heap_.begin(), heap_.end(), later{});
         entry e = std::move(heap_.back());
         heap_.pop_back();
@@ -146,9 +161,11 @@ bool tte_device::take_pcf(std::uint16_t port, frame_ref& f, ps_t last_bit) {
     return true;
 }
 
-void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit) {
+void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit, const std::vector<bool>& cm_peer) {
+    const bool from_cm = in_port < cm_peer.size() && cm_peer[in_port];
     for (std::uint16_t p = 0; p < ports_.size(); ++p) {
         if (p == in_port) continue;
+        if (from_cm && p < cm_peer.size() && cm_peer[p]) continue;
         frame_ref copy = new_frame();
         copy->assign_fields(f);
         copy->residence_start = clock_.local_at(last_bit);
