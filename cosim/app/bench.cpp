@@ -49,8 +49,8 @@ constexpr int exit_bad_input = 2;
 struct bench_case {
     std::string name;
     std::string scenario;
-    ps_t duration = 0;          // simulated time of a full run
-    ps_t quick_duration = 0;    // with --quick
+    ps_t duration = 0;          // simulated time of a full run (0: the file's own)
+    ps_t quick_duration = 0;    // with --quick (0: the file's own)
     std::vector<std::string> sets;   // --set key=value overrides
     std::string about;
 };
@@ -307,7 +307,7 @@ int run_case_child(std::FILE* out, const std::string& file, ps_t duration, const
                    trace_mode mode, const std::string& pcap_dir) {
     const double wall0 = wall_now(), cpu0 = cpu_seconds_self();
     cosim::load_options lo;
-    lo.overrides.push_back({"duration", std::to_string(duration) + " ps"});
+    if (duration > 0) lo.overrides.push_back({"duration", std::to_string(duration) + " ps"});
     for (const auto& kv : sets) {
         const auto eq = kv.find('=');
         lo.overrides.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
@@ -532,6 +532,11 @@ int cmd_bench(const std::vector<std::string>& args) {
         ("out,o", po::value<std::string>()->default_value("out/bench"), "directory for bench.json, bench.txt and scenarios/")
         ("case,c", po::value<std::vector<std::string>>()->multitoken()->composing(),
          "run only these cases (repeatable; default: all; see --list)")
+        ("scenario", po::value<std::vector<std::string>>()->composing(),
+         "also run this scenario file as a case named after it, for its own duration unless --duration "
+         "(repeatable; only these when no --case is given)")
+        ("set", po::value<std::vector<std::string>>()->composing(),
+         "override a scenario value in every run, as 'ttesim run --set' (repeatable)")
         ("duration,d", po::value<std::string>(), "simulate every case for this long instead, e.g. '200 ms' (profiling)")
         ("traces", po::value<std::string>()->default_value("both"), "which runs of each case: off, pcap or both")
         ("list", "list the cases and exit")
@@ -561,6 +566,17 @@ int cmd_bench(const std::vector<std::string>& args) {
         return exit_ok;
     }
     std::vector<bench_case> cases;
+    std::vector<std::string> extra_sets;
+    if (vm.count("set")) {
+        for (const auto& kv : vm["set"].as<std::vector<std::string>>()) {
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0) {
+                std::cerr << "ttesim bench: --set expects key=value, got '" << kv << "'\n";
+                return exit_bad_input;
+            }
+            extra_sets.push_back(kv);
+        }
+    }
     if (vm.count("case")) {
         for (const auto& n : vm["case"].as<std::vector<std::string>>()) {
             const auto it = std::find_if(all_cases.begin(), all_cases.end(), [&](const bench_case& c) { return c.name == n; });
@@ -570,9 +586,22 @@ int cmd_bench(const std::vector<std::string>& args) {
             }
             cases.push_back(*it);
         }
-    } else {
+    } else if (!vm.count("scenario")) {
         cases = all_cases;
     }
+    if (vm.count("scenario")) {
+        for (const auto& file : vm["scenario"].as<std::vector<std::string>>()) {
+            if (!fs::exists(file)) {
+                std::cerr << "ttesim bench: no scenario file '" << file << "'\n";
+                return exit_bad_input;
+            }
+            bench_case c;
+            c.name = fs::path(file).stem().string();
+            c.scenario = fs::absolute(file).string();
+            cases.push_back(c);
+        }
+    }
+    for (auto& c : cases) c.sets.insert(c.sets.end(), extra_sets.begin(), extra_sets.end());
 
     bench_results b;
     b.quick = vm.count("quick") > 0;
@@ -649,7 +678,9 @@ int cmd_bench(const std::vector<std::string>& args) {
         const ps_t duration = duration_of(c);
         for (trace_mode mode : modes) {
             std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
-                      << fixed(static_cast<double>(duration) / ps_per_s, 3) << " s simulated\n";
+                      << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
+                                       : std::string("the file's duration"))
+                      << "\n";
             const std::string pcap_dir = out + "/pcap/" + c.name;
             if (mode == trace_mode::pcap) {
                 fs::remove_all(pcap_dir, ec);
