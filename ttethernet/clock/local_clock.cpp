@@ -50,7 +50,11 @@ ps_t local_clock::sim_at(ps_t local) const {
     while (static_cast<__int128>(q) * rate < target) ++q;
     while (static_cast<__int128>(q - 1) * rate >= target) --q;
     ps_t sim = base_sim_ + q;
-    while (raw_local_at(sim) < local) ++sim;   // guard against truncation in raw_local_at
+    // From the last correction on (span >= 0) raw_local_at rounds down, so q is exact: local
+    // time reaches `local` exactly when elapsed * rate >= span * 1e9. Before it (span < 0)
+    // raw_local_at rounds towards zero, i.e. up: step to the first instant that reaches it.
+    if (span < 0)
+        while (raw_local_at(sim) < local) ++sim;
     return sim;
 }
 

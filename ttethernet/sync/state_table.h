@@ -7,7 +7,9 @@
 // popcount 6 >= 6") into `why` when it holds. Rows without a guard use guard_text; rows
 // that stay in their state leave `why` empty unless their guard wrote it.
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ttethernet/sync/sync_types.h"
 
@@ -27,13 +29,46 @@ struct transition {
     action_fn action;         // nullptr = nothing to do
 };
 
+// The rows of a table for each (state, event), in table order: handle() runs for every PCF
+// and cyclic event, and looks at only the rows that can apply instead of all of them.
+template <class Row, std::size_t N>
+class transition_index {
+  public:
+    explicit transition_index(const Row (&table)[N]) : table_(table) {
+        for (std::size_t i = 0; i < N; ++i) {
+            const std::size_t k = key(table[i].from, table[i].event);
+            if (k >= rows_.size()) rows_.resize(k + 1);
+            rows_[k].push_back(static_cast<std::uint16_t>(i));
+        }
+    }
+    bool indexes(const Row (&table)[N]) const { return table_ == &table[0]; }
+    template <class Event>
+    const std::vector<std::uint16_t>& rows(sync_state s, Event e) const {
+        const std::size_t k = key(s, e);
+        return k < rows_.size() ? rows_[k] : none_;
+    }
+
+  private:
+    template <class Event>
+    static std::size_t key(sync_state s, Event e) {
+        return static_cast<std::size_t>(s) * 256 + static_cast<std::size_t>(e);
+    }
+    const Row* table_;
+    std::vector<std::vector<std::uint16_t>> rows_;
+    std::vector<std::uint16_t> none_;
+};
+
 // The first row that applies, or nullptr (the event is ignored in this state).
 template <class Role, class Event, class Input, std::size_t N>
 const transition<Role, Event, Input>* find_transition(const transition<Role, Event, Input> (&table)[N],
                                                       const Role& role, sync_state state, Event event,
                                                       const Input& in, std::string& why) {
-    for (const auto& row : table) {
-        if (row.from != state || row.event != event) continue;
+    using row_t = transition<Role, Event, Input>;
+    // One table per role type in practice; a second table of the same type gets its own index.
+    static transition_index<row_t, N> index(table);
+    if (!index.indexes(table)) index = transition_index<row_t, N>(table);
+    for (const std::uint16_t i : index.rows(state, event)) {
+        const row_t& row = table[i];
         why.clear();
         if (row.guard && !row.guard(role, in, why)) continue;
         // The reason is only ever read for a state change; a "stay" row (the common case, every

@@ -31,6 +31,12 @@ const char* to_string(sync_state s) {
 
 bool is_synchronised(sync_state s) { return s == sync_state::sync || s == sync_state::stable; }
 
-std::uint32_t popcount(std::uint32_t m) { return static_cast<std::uint32_t>(__builtin_popcount(m)); }
+// Bit-parallel count (without -mpopcnt, __builtin_popcount is a libgcc call).
+std::uint32_t popcount(std::uint32_t m) {
+    m = m - ((m >> 1) & 0x55555555u);
+    m = (m & 0x33333333u) + ((m >> 2) & 0x33333333u);
+    m = (m + (m >> 4)) & 0x0f0f0f0fu;
+    return (m * 0x01010101u) >> 24;
+}
 
 } // namespace tte

@@ -201,5 +201,21 @@ TEST(smc_rounds, reset_forgets_round_and_async_and_stops_cycles) {
     EXPECT_FALSE(b.ctx.timer_pending(first_cycle_timer_id));
 }
 
+// popcount of a membership vector against counting its bits one by one.
+TEST(popcount, counts_every_bit) {
+    std::uint32_t x = 0x2545f491u;
+    for (int i = 0; i < 100000; ++i) {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        std::uint32_t bits = 0;
+        for (std::uint32_t v = x; v != 0; v >>= 1) bits += v & 1;
+        ASSERT_EQ(popcount(x), bits) << x;
+    }
+    EXPECT_EQ(popcount(0), 0u);
+    EXPECT_EQ(popcount(0xffffffffu), 32u);
+    EXPECT_EQ(popcount(0x80000001u), 2u);
+}
+
 } // namespace
 } // namespace tte
