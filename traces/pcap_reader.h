@@ -16,13 +16,29 @@ struct pcap_record {
     std::vector<std::uint8_t> bytes;    // the captured bytes
 };
 
+// Bounds on what the reader accepts: the records are held in memory (about 40 B each plus
+// their bytes), so without them a hostile or mistaken input — a sparse file that claims 10^9
+// records, a multi-gigabyte capture — would exhaust memory before an error could be given.
+// The file size is checked before the first record is read (regular files and memory only).
+struct pcap_limits {
+    std::uint64_t max_file_bytes = std::uint64_t{1} << 30;   // 1 GiB
+    std::uint64_t max_records = 10'000'000;
+};
+
 // Timestamps are ps since `base_seconds` (seconds of the file's clock): 64-bit ps span only
 // ±106 days, so a wall-clock capture (tcpdump, dumpcap: seconds since 1970) needs a base near
 // its first record — first_record_second() — while simulator captures start at 0.
 // Throws std::runtime_error naming the file when it is missing or unreadable, is not a
 // capture file, is truncated (also in the middle of a record), its link type is not
-// Ethernet (DLT_EN10MB), or a timestamp lies more than 106 days from the base.
-std::vector<pcap_record> read_pcap(const std::string& path, std::int64_t base_seconds = 0);
+// Ethernet (DLT_EN10MB), a timestamp lies more than 106 days from the base, it exceeds a
+// limit, or a record is inconsistent: more captured bytes than the frame's length, or (classic
+// pcap) more than the file's snap length, which libpcap would silently cut. A record longer
+// than 262144 B is an error of libpcap. Errors inside a record name it ("record 3: ...").
+std::vector<pcap_record> read_pcap(const std::string& path, std::int64_t base_seconds = 0,
+                                   const pcap_limits& limits = {});
+// The same for a capture in memory; `name` is only used in messages.
+std::vector<pcap_record> read_pcap_bytes(const std::uint8_t* data, std::size_t size, const std::string& name,
+                                         std::int64_t base_seconds = 0, const pcap_limits& limits = {});
 // The seconds field of the first record (nullopt for an empty capture); same errors as read_pcap.
 std::optional<std::int64_t> first_record_second(const std::string& path);
 
