@@ -15,6 +15,18 @@ if(TTESIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets of tests/fuzz (tests/fuzz/README.md): clang only, in a build directory of
+# their own (tests/fuzz/run.sh makes build-fuzz). Every library is instrumented for coverage and
+# the sanitizers; only the fuzz targets link libFuzzer's main. UB aborts, so it is a finding.
+option(TTESIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; use a separate build directory)" OFF)
+if(TTESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TTESIM_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(PkgConfig REQUIRED)
@@ -80,3 +92,6 @@ endforeach()
 
 enable_testing()
 add_subdirectory(tests)
+if(TTESIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
