@@ -219,14 +219,18 @@ std::string us_text(long double ps) {
     std::snprintf(buf, sizeof buf, "%.6Lf", ps / 1e6L);
     return buf;
 }
-std::string us_text(ps_t ps) {
-    // Exact: integer ps to µs with 6 decimals.
-    const bool neg = ps < 0;
-    const unsigned long long v = static_cast<unsigned long long>(neg ? -ps : ps);
+// Exact: integer ps to µs with 6 decimals.
+std::string us_text(bool neg, unsigned long long v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%s%llu.%06llu", neg ? "-" : "", v / 1000000ULL, v % 1000000ULL);
     return buf;
 }
+std::string us_text(ps_t ps) {
+    // The magnitude in unsigned arithmetic: -ps overflows for the most negative ps_t.
+    const auto u = static_cast<unsigned long long>(ps);
+    return ps < 0 ? us_text(true, 0ULL - u) : us_text(false, u);
+}
+std::string us_text(std::uint64_t ps) { return us_text(false, static_cast<unsigned long long>(ps)); }
 } // namespace
 
 void print_delay_table(const delay_report& r, std::ostream& out) {

@@ -41,7 +41,9 @@ struct delay_flow {
     std::uint64_t unmatched_b = 0;   // records of B with no counterpart in A
     std::vector<ps_t> samples;       // every matched delay, in the order B saw the frames
 
-    ps_t jitter() const { return max - min; }
+    // Unsigned: send-stamp delays (modulo 2^64) may be anywhere in the ps_t range, so max - min
+    // can exceed it; computed exactly in unsigned arithmetic (max >= min).
+    std::uint64_t jitter() const { return static_cast<std::uint64_t>(max) - static_cast<std::uint64_t>(min); }
     long double mean_ps() const { return count ? static_cast<long double>(sum) / count : 0.0L; }
     // The q-quantile (0..1) of the samples: the smallest sample with at least q x count
     // samples <= it (nearest rank); 0 without samples.

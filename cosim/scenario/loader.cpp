@@ -40,9 +40,10 @@ using detail::diagnostics;
 using detail::located;
 using detail::map_view;
 
-// Above this many TT transmissions per cluster cycle the overlap check would be too slow;
-// such a schedule is almost certainly a mistake (e.g. a 1 us period in a 100 s cycle).
-constexpr std::uint64_t max_tt_transmissions = 10'000'000;
+// Above this many TT transmissions per cluster cycle (summed over the hops) the overlap check
+// would be too slow — it sorts them, ~0.3 s at the limit; such a schedule is almost certainly a
+// mistake (e.g. a 1 us period in a 100 s cycle, or two periods with a huge common multiple).
+constexpr std::uint64_t max_tt_transmissions = 1'000'000;
 constexpr ps_t default_cluster_cycle = 10 * ps_per_ms;
 // Ports of an end system: one, or several for dual/multi-channel SMs (one per CM).
 constexpr std::size_t max_end_system_links = 4;

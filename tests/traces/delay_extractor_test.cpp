@@ -77,7 +77,7 @@ TEST(delay_extractor, our_captures_give_exact_per_vl_delays) {
     EXPECT_EQ(tt->count, 3u);
     EXPECT_EQ(tt->min, 24'960'000);
     EXPECT_EQ(tt->max, 24'960'000);
-    EXPECT_EQ(tt->jitter(), 0);
+    EXPECT_EQ(tt->jitter(), 0u);
     EXPECT_EQ(tt->unmatched_a, 0u);
     const auto* rc = r.find(traffic_class::rc, 0x200);
     ASSERT_NE(rc, nullptr);
@@ -85,7 +85,7 @@ TEST(delay_extractor, our_captures_give_exact_per_vl_delays) {
     EXPECT_EQ(rc->min, 20'000'000);
     EXPECT_EQ(rc->max, 31'000'000);
     EXPECT_EQ(rc->mean_ps(), 25'500'000.0L);
-    EXPECT_EQ(rc->jitter(), 11'000'000);
+    EXPECT_EQ(rc->jitter(), 11'000'000u);
     EXPECT_EQ(rc->unmatched_a, 1u);
     EXPECT_EQ(rc->unmatched_b, 0u);
 

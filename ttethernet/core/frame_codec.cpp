@@ -99,7 +99,10 @@ std::optional<decoded_frame> decode_frame(const std::uint8_t* b, std::size_t n) 
             f.transparent_clock = get64(p + 20);
             d.pcf = f;
         }
-    } else if (body >= ttesim_header_bytes && p[0] == 'T' && p[1] == 'S' && p[2] == 1 && p[3] <= 3) {
+    } else if (body >= ttesim_header_bytes && p[0] == 'T' && p[1] == 'S' && p[2] == 1 &&
+               p[3] <= static_cast<std::uint8_t>(traffic_class::be)) {
+        // TT, RC or BE only: a PCF has its own body and EtherType, never this header (a
+        // "PCF" here would be a class without PCF fields on a frame that is not a PCF).
         d.has_ttesim_header = true;
         d.cls = static_cast<traffic_class>(p[3]);
         d.vl = get16(p + 4);
