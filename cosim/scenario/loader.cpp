@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "cosim/components/component.h"
+#include "cosim/scenario/input_check.h"
 #include "cosim/scenario/physical_units.h"
 #include "cosim/scenario/plant_reader.h"
 #include "cosim/scenario/tt_plan.h"
@@ -49,6 +50,9 @@ constexpr ps_t default_cluster_cycle = 10 * ps_per_ms;
 constexpr std::size_t max_end_system_links = 4;
 // The PCF membership vector has one bit per SM (as6802.md §3.8).
 constexpr std::uint32_t max_sync_masters = 32;
+// Completions of the messages for values below scenario_limits' rate bounds.
+constexpr const char* frame_rate_limit = "one 64 B frame slot at 1 Gbit/s: no link carries frames that often";
+constexpr const char* period_limit = "the shortest period of a scenario (a million activations per simulated second)";
 
 std::string line_of(const located& at) { return "line " + std::to_string(at.key_pos.line); }
 
@@ -713,7 +717,7 @@ void scenario_reader::read_tt_fields(const map_view& m, virtual_link_config& vl,
 
 void scenario_reader::read_rc_fields(const map_view& m, virtual_link_config& vl, bool& ok) {
     if (auto v = m.require("bag")) {
-        if (auto t = detail::read_positive_time(d_, *v)) vl.bag = *t;
+        if (auto t = detail::read_time_at_least(d_, *v, scenario_limits::min_frame_interval, frame_rate_limit)) vl.bag = *t;
         else ok = false;
     } else ok = false;
     if (const auto jitter_at = m.get("jitter")) {
@@ -727,7 +731,8 @@ void scenario_reader::read_rc_fields(const map_view& m, virtual_link_config& vl,
     }
     vl.interval = vl.bag;
     if (auto v = m.get("interval")) {
-        if (auto t = detail::read_positive_time(d_, *v)) vl.interval = *t;
+        if (auto t = detail::read_time_at_least(d_, *v, scenario_limits::min_frame_interval, frame_rate_limit))
+            vl.interval = *t;
         else ok = false;
     }
     if (auto v = m.get("start")) {
@@ -1234,6 +1239,11 @@ std::optional<interval_spec> scenario_reader::read_interval(const located& at) {
         d_.error(at, "the interval must be greater than 0, got '" + *text + "'");
         return std::nullopt;
     }
+    if (spec.min < scenario_limits::min_frame_interval) {
+        d_.error(at, "'" + *text + "': " + format_time(spec.min) + " is shorter than " +
+                         format_time(scenario_limits::min_frame_interval) + ", " + frame_rate_limit);
+        return std::nullopt;
+    }
     return spec;
 }
 
@@ -1273,7 +1283,7 @@ void scenario_reader::read_clock_walk(const located& at) {
     if (!m.valid()) return;
     clock_config& c = s_.network.clock;
     if (auto v = m.require("every"))
-        if (auto t = detail::read_positive_time(d_, *v)) c.walk_every = *t;
+        if (auto t = detail::read_time_at_least(d_, *v, scenario_limits::min_period, period_limit)) c.walk_every = *t;
     if (auto v = m.require("step"))
         if (auto x = detail::read_ppm(d_, *v)) c.walk_step_ppm = *x;
     if (auto v = m.get("max"))
@@ -2016,7 +2026,7 @@ void scenario_reader::read_node_task(const located& at, const node_config& n, no
     read_task_component(m, t);
     std::optional<located> period_at, offset_at, deadline_at, bcet_at;
     if ((period_at = m.require("period")))
-        if (auto x = detail::read_positive_time(d_, *period_at)) t.period = *x;
+        if (auto x = detail::read_time_at_least(d_, *period_at, scenario_limits::min_period, period_limit)) t.period = *x;
     if ((offset_at = m.get("offset")))
         if (auto x = detail::read_time(d_, *offset_at)) t.offset = *x;
     if (auto v = m.require("wcet"))
@@ -2249,6 +2259,8 @@ void scenario_reader::read_traces(const located& at) {
 // ---------------------------------------------------------------- entry points
 
 std::optional<YAML::Node> parse_yaml(const std::string& text, diagnostics& d) {
+    // Size, text and shape first: the tree is only built for input within the limits.
+    if (!detail::check_text(text, d) || !detail::check_shape(text, d)) return std::nullopt;
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
@@ -2294,9 +2306,12 @@ load_result load_scenario_file(const std::string& path, const load_options& opti
         r.errors.push_back(diagnostic{path, 0, 0, "", "cannot open the file"});
         return r;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return load_scenario_text(text.str(), path, options);
+    // At most one byte more than the limit: enough for load_scenario_text to report it
+    // without reading (or holding) all of a huge file.
+    std::string text(scenario_limits::file_bytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return load_scenario_text(text, path, options);
 }
 
 } // namespace tte::cosim

@@ -161,7 +161,9 @@ void read_plant(diagnostics& d, const located& at, plant_config& p) {
     if (auto v = m.get("vehicle"))
         if (auto x = read_choice(d, *v, {"ode", "longitudinal"})) p.vehicle = *x == 0 ? "ode" : "longitudinal";
     if (auto v = m.get("step"))
-        if (auto x = read_positive_time(d, *v)) p.step = *x;
+        if (auto x = read_time_at_least(d, *v, scenario_limits::min_period,
+                                        "the shortest period of a scenario (a million activations per simulated second)"))
+            p.step = *x;
     if (auto v = m.get("host")) read_host(d, *v, p);
     if (auto v = m.get("lead")) {
         const map_view lm(d, *v, {"position", "profile"}, "a map { position: 130 m, profile: [[0 s, 60 km/h], ...] }");

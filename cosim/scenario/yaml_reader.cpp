@@ -35,6 +35,10 @@ const std::pair<std::string, std::string>* diagnostics::override_for(const std::
 }
 
 void diagnostics::error(const source_pos& pos, const std::string& path, std::string message) {
+    if (full()) {
+        ++dropped_;
+        return;
+    }
     diagnostic d;
     d.file = file_;
     if (const auto* o = override_for(path)) {
@@ -49,6 +53,17 @@ void diagnostics::error(const source_pos& pos, const std::string& path, std::str
     for (const diagnostic& e : list_)
         if (e.line == d.line && e.column == d.column && e.path == d.path && e.message == d.message) return;
     list_.push_back(std::move(d));
+}
+
+std::vector<diagnostic> diagnostics::take() {
+    if (dropped_ > 0) {
+        // No position: it sorts first, where it is seen before the list it truncates.
+        list_.push_back(diagnostic{file_, 0, 0, "", "more than " + std::to_string(scenario_limits::errors) +
+                                                        " problems: only the first " + std::to_string(list_.size()) +
+                                                        " found are listed"});
+        dropped_ = 0;
+    }
+    return std::move(list_);
 }
 
 // --- shapes ---
@@ -89,6 +104,10 @@ std::string did_you_mean(const std::string& key, const std::vector<const char*>&
     std::string best;
     std::size_t best_distance = key.size() <= 3 ? 1 : 2;   // beyond this a hint is noise
     for (const char* a : allowed) {
+        // The distance is at least the difference in length: skip the quadratic computation
+        // for keys that cannot be close (a key may be a megabyte long).
+        const std::size_t len = std::char_traits<char>::length(a);
+        if ((key.size() > len ? key.size() - len : len - key.size()) > best_distance) continue;
         const std::size_t dist = edit_distance(key, a);
         if (dist <= best_distance && (best.empty() || dist < best_distance)) {
             best = a;
@@ -132,8 +151,13 @@ map_view::map_view(diagnostics& d, const located& node, const std::vector<const 
         const std::string key = kv.first.Scalar();
         located child = make_child(kv.second, child_path(node.path, key), key_pos);
         if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+            if (d.full()) {
+                d.error(key_pos, child.path, "");   // only counted: spare building the message
+                continue;
+            }
+            const std::string shown = key.size() > 40 ? key.substr(0, 37) + "..." : key;
             d.error(key_pos, child.path,
-                    "unknown key '" + key + "'" + did_you_mean(key, allowed) + "; allowed: " + allowed_list(allowed));
+                    "unknown key '" + shown + "'" + did_you_mean(key, allowed) + "; allowed: " + allowed_list(allowed));
             continue;
         }
         const auto first = std::find_if(entries_.begin(), entries_.end(), [&](const auto& e) { return e.first == key; });
@@ -218,6 +242,15 @@ std::optional<ps_t> read_positive_time(diagnostics& d, const located& at) {
     const auto t = read_time(d, at);
     if (t && *t <= 0) {
         d.error(at, "must be greater than 0");
+        return std::nullopt;
+    }
+    return t;
+}
+
+std::optional<ps_t> read_time_at_least(diagnostics& d, const located& at, ps_t min, const char* why) {
+    const auto t = read_positive_time(d, at);
+    if (t && *t < min) {
+        d.error(at, format_time(*t) + " is shorter than " + format_time(min) + ", " + why);
         return std::nullopt;
     }
     return t;

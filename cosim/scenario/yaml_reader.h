@@ -44,8 +44,11 @@ class diagnostics {
     // inside it) are reported as "--set key" instead.
     void add_override(std::string path, std::string key) { overrides_.emplace_back(std::move(path), std::move(key)); }
 
-    std::size_t count() const { return list_.size(); }
-    std::vector<diagnostic> take() { return std::move(list_); }
+    // Beyond scenario_limits::errors, problems are only counted: one last diagnostic says how
+    // many more there were (so a file of 10^5 bad entries costs neither time nor memory).
+    std::size_t count() const { return list_.size() + dropped_; }
+    bool full() const { return list_.size() >= scenario_limits::errors; }
+    std::vector<diagnostic> take();
     const std::string& file() const { return file_; }
 
   private:
@@ -54,6 +57,7 @@ class diagnostics {
     std::string file_;
     std::vector<std::pair<std::string, std::string>> overrides_;   // normalised path, key as given
     std::vector<diagnostic> list_;
+    std::size_t dropped_ = 0;   // problems beyond the limit
 };
 
 // "a map", "a list", "a scalar", "nothing": for "expected X, got Y" messages.
@@ -93,6 +97,8 @@ std::optional<std::string> read_scalar(diagnostics& d, const located& at, const 
 std::optional<std::string> read_name(diagnostics& d, const located& at);   // non-empty string
 std::optional<ps_t> read_time(diagnostics& d, const located& at, bool allow_negative = false);
 std::optional<ps_t> read_positive_time(diagnostics& d, const located& at);
+// A time >= `min` (> 0); `why` completes "shorter than <min>, ..." (scenario_limits).
+std::optional<ps_t> read_time_at_least(diagnostics& d, const located& at, ps_t min, const char* why);
 std::optional<std::uint64_t> read_rate(diagnostics& d, const located& at);       // also checks 10/100/1000 Mbit/s
 std::optional<std::uint64_t> read_size(diagnostics& d, const located& at);      // bytes, any size
 std::optional<std::uint32_t> read_frame_size(diagnostics& d, const located& at); // 64..1518 B

@@ -5,8 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/e2e/e2e_support.h"
+#include "tests/traces/capture_bytes.h"
 
 namespace tte::test {
 namespace {
@@ -51,13 +55,13 @@ TEST(cli, check_accepts_the_shipped_topologies) {
     EXPECT_NE(out.find("star.yaml: OK"), std::string::npos) << out;
 }
 
-// Every file in tests/cosim/scenario/broken/ is rejected with exit 2, and every message has
-// the form file:line:column: key.path: message.
-TEST(cli, check_reports_every_error_of_broken_files_with_positions) {
+// Every file in tests/cosim/scenario/broken/ and hostile/ is rejected with exit 2, and every
+// message has the form file:line:column: key.path: message.
+void check_rejects_every_file_with_positions(const std::string& dir, int at_least) {
     namespace fs = std::filesystem;
     const std::regex form(R"(^[^:]+\.yaml:\d+:\d+: [^ ]+: .+$)");
     int files = 0;
-    for (const auto& e : fs::directory_iterator(source_path("tests/cosim/scenario/broken"))) {
+    for (const auto& e : fs::directory_iterator(source_path(dir))) {
         if (e.path().extension() != ".yaml") continue;
         ++files;
         std::string out;
@@ -71,7 +75,45 @@ TEST(cli, check_reports_every_error_of_broken_files_with_positions) {
         }
         EXPECT_GE(messages, 1) << e.path();
     }
-    EXPECT_GE(files, 5);
+    EXPECT_GE(files, at_least) << dir;
+}
+
+TEST(cli, check_reports_every_error_of_broken_files_with_positions) {
+    check_rejects_every_file_with_positions("tests/cosim/scenario/broken", 5);
+}
+
+TEST(cli, check_rejects_hostile_files_with_positions) {
+    check_rejects_every_file_with_positions("tests/cosim/scenario/hostile", 30);
+}
+
+// `ttesim delays` on hostile captures (tests/traces/hostile_capture_test.cpp has the details):
+// exit 2 and a message naming the file, for each capture and either argument position.
+TEST(cli, delays_rejects_hostile_captures) {
+    const std::string dir = scratch_dir("cli_hostile_captures");
+    const std::string good = dir + "/good.pcap";
+    std::ofstream(good, std::ios::binary) << capture_bytes(65535).frame(64).bytes;
+    const std::vector<std::pair<std::string, std::string>> captures{
+        {"huge_record", capture_bytes(0xffffffff).record(0xffffffff, 0xffffffff, 64).bytes},
+        {"over_snaplen", capture_bytes(32).frame(64).bytes},
+        {"over_length", capture_bytes(65535).record(64, 10, 64).bytes},
+        {"truncated", capture_bytes(65535).frame(64).record(1518, 1518, 100).bytes},
+        {"billion_records", capture_bytes(65535).bytes},
+        {"not_a_capture", "name: a scenario, not a capture\n"},
+    };
+    for (const auto& [name, bytes] : captures) {
+        const std::string path = dir + "/" + name + ".pcap";
+        std::ofstream(path, std::ios::binary) << bytes;
+        if (name == "billion_records") std::filesystem::resize_file(path, 24 + std::uintmax_t{16} * 1'000'000'000);
+        for (const std::string& args : {"'" + path + "'", "'" + path + "' --from-send-stamp",
+                                        "'" + good + "' '" + path + "'", "'" + path + "' '" + good + "'"}) {
+            std::string out;
+            EXPECT_EQ(ttesim("delays " + args, &out), 2) << args << "\n" << out;
+            EXPECT_NE(out.find("cannot read capture " + path + ": "), std::string::npos) << args << "\n" << out;
+        }
+        std::filesystem::remove(path);
+    }
+    std::string out;
+    EXPECT_EQ(ttesim("delays '" + good + "'", &out), 0) << out;
 }
 
 TEST(cli, garbage_input_is_bad_input_not_a_crash) {

@@ -1,0 +1,13 @@
+# The first byte of a two-byte UTF-8 sequence, then a line break.
+# Each "expect" line is the start of one diagnostic (after "<file>:"); there are no others.
+# expect: 4:7: <document>: byte 0xC3 is not valid UTF-8
+name: Ã
+duration: 1 s
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: b, kind: end_system }
+    - { name: sw, kind: switch }
+  links:
+    - { ends: [a, sw], length: 1 m }
+    - { ends: [b, sw], length: 1 m }
