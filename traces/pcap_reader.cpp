@@ -85,14 +85,15 @@ capture open_memory(const std::uint8_t* data, std::size_t n, const std::string& 
     return open_capture(f, name, n, limits);
 }
 
-// Whole seconds that still fit in a ps_t with room for the sub-second part (~106 days).
-constexpr std::int64_t max_offset_seconds = std::numeric_limits<ps_t>::max() / ps_per_s - 1;
+// Whole seconds such that a timestamp, and also the difference of two (a delay), fits in a
+// ps_t with room for the sub-second part (~53 days).
+constexpr std::int64_t max_offset_seconds = std::numeric_limits<ps_t>::max() / ps_per_s / 2 - 1;
 
 ps_t to_ps(const timeval& ts, std::int64_t base_seconds, const std::string& path) {
     const std::int64_t sec = static_cast<std::int64_t>(ts.tv_sec) - base_seconds;
     if (sec > max_offset_seconds || sec < -max_offset_seconds)
-        fail(path, "timestamp " + std::to_string(ts.tv_sec) + " s is more than 106 days from the time base " +
-                       std::to_string(base_seconds) + " s (picoseconds would overflow)");
+        fail(path, "timestamp " + std::to_string(ts.tv_sec) + " s is more than 53 days from the time base " +
+                       std::to_string(base_seconds) + " s (picoseconds of a delay would overflow)");
     // With nanosecond precision tv_usec holds nanoseconds.
     return sec * ps_per_s + static_cast<ps_t>(ts.tv_usec) * ps_per_ns;
 }

@@ -25,12 +25,13 @@ struct pcap_limits {
     std::uint64_t max_records = 10'000'000;
 };
 
-// Timestamps are ps since `base_seconds` (seconds of the file's clock): 64-bit ps span only
-// ±106 days, so a wall-clock capture (tcpdump, dumpcap: seconds since 1970) needs a base near
-// its first record — first_record_second() — while simulator captures start at 0.
+// Timestamps are ps since `base_seconds` (seconds of the file's clock), within ±53 days of it
+// so that the difference of any two (a delay) fits in 64-bit ps too: a wall-clock capture
+// (tcpdump, dumpcap: seconds since 1970) needs a base near its first record —
+// first_record_second() — while simulator captures start at 0.
 // Throws std::runtime_error naming the file when it is missing or unreadable, is not a
 // capture file, is truncated (also in the middle of a record), its link type is not
-// Ethernet (DLT_EN10MB), a timestamp lies more than 106 days from the base, it exceeds a
+// Ethernet (DLT_EN10MB), a timestamp lies more than 53 days from the base, it exceeds a
 // limit, or a record is inconsistent: more captured bytes than the frame's length, or (classic
 // pcap) more than the file's snap length, which libpcap would silently cut. A record longer
 // than 262144 B is an error of libpcap. Errors inside a record name it ("record 3: ...").

@@ -6,8 +6,14 @@
 #   tests/fuzz/run.sh TARGET|all SECONDS
 #
 # TARGET: scenario_loader, pcf_decoder or pcap_reader. Environment: JOBS (build jobs,
-# default 1), BUILD_DIR (default <source>/build-fuzz), FUZZ_ARGS (extra libFuzzer options).
-# Exit status 1 if a target found something; its inputs are in BUILD_DIR/fuzz/artifacts/TARGET.
+# default 1), BUILD_DIR (default <source>/build-fuzz), FUZZ_ARGS (extra libFuzzer options),
+# TTESIM (an uninstrumented ttesim, default <source>/build/ttesim, to time slow inputs).
+# Exit status 1 if a target found something; its inputs are in BUILD_DIR/fuzz/artifacts/TARGET/
+# <date-time of the run>.
+# Findings: crashes, sanitizer reports, check failures (tests/fuzz/*_entry.h), more than 2 GB,
+# and inputs slower than 1 s. The instrumented code is about 10x slower than a release build,
+# so libFuzzer aborts only after 10 s; an input it reports as slow (over 1 s instrumented) is
+# timed again with TTESIM (`check` or `delays`) and is a finding if it takes over 1 s there.
 # The seed corpus (tests/fuzz/corpus) and the regressions (tests/fuzz/regressions) are read,
 # never written: new inputs go to BUILD_DIR/fuzz/corpus/TARGET, kept between runs.
 set -euo pipefail
@@ -52,19 +58,16 @@ options_for() {
 status=0
 for t in "${targets[@]}"; do
     work=$build/fuzz/corpus/$t
-    artifacts=$build/fuzz/artifacts/$t
+    artifacts=$build/fuzz/artifacts/$t/$(date +%Y%m%d-%H%M%S)
     log=$build/fuzz/$t.log
     mkdir -p "$work" "$artifacts"
     regressions=()
     [[ -d $src/tests/fuzz/regressions/$t ]] && regressions=("$src/tests/fuzz/regressions/$t")
-    before=$(find "$artifacts" -type f | wc -l)
     echo "== $t: ${seconds} s"
-    # -timeout: an input taking longer than 2 s is a hang (the limit for a finding is 1 s of
-    #   the uninstrumented code; ASan/UBSan and a shared machine slow it down about 2x);
-    # -rss_limit_mb: more than 2 GB is an out-of-memory finding;
-    # -report_slow_units: inputs over 1 s are saved as slow-unit-* files.
+    # -timeout: 10 s instrumented is a hang; -rss_limit_mb: more than 2 GB is out of memory;
+    # -report_slow_units: inputs over 1 s are saved as slow-unit-* files (timed below).
     # shellcheck disable=SC2046
-    "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=2 -rss_limit_mb=2048 -report_slow_units=1 \
+    "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -report_slow_units=1 \
         -print_final_stats=1 -artifact_prefix="$artifacts/" $(options_for "$t") ${FUZZ_ARGS:-} \
         "$work" "$src/tests/fuzz/corpus/$t" "${regressions[@]}" > "$log" 2>&1 || true
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
@@ -73,8 +76,25 @@ for t in "${targets[@]}"; do
     files=$(find "$work" -type f | wc -l)
     bytes=$(du -sb "$work" | cut -f1)
     echo "   ${runs:-?} executions, ${rate:-?} exec/s, peak RSS ${rss:-?} MB; corpus $files files, $bytes bytes (log: $log)"
-    found=$(find "$artifacts" -type f | sort)
-    if [[ $(echo -n "$found" | grep -c .) -gt $before ]] || grep -q "^==[0-9]*==ERROR\|^SUMMARY: libFuzzer" "$log"; then
+    # Slow inputs: a finding only if the release build is slow too.
+    release=${TTESIM:-$src/build/ttesim}
+    while IFS= read -r slow; do
+        [[ -n $slow ]] || continue
+        case $t in
+        scenario_loader) cmd=(check "$slow") ;;
+        pcap_reader) cmd=(delays "$slow") ;;
+        *) cmd=() ;;
+        esac
+        if [[ -x $release && ${#cmd[@]} -gt 0 ]]; then
+            start=$(date +%s%N)
+            "$release" "${cmd[@]}" > /dev/null 2>&1 || true
+            ms=$((($(date +%s%N) - start) / 1000000))
+            echo "   slow input $(basename "$slow"): ${ms} ms with $release ${cmd[0]}"
+            ((ms <= 1000)) && mv "$slow" "$artifacts/checked-$(basename "$slow")"
+        fi
+    done < <(find "$artifacts" -name 'slow-unit-*')
+    found=$(find "$artifacts" -type f ! -name 'checked-*' | sort)
+    if [[ -n $found ]] || grep -q "^==[0-9]*==ERROR\|^SUMMARY: libFuzzer" "$log"; then
         echo "   FOUND (inputs in $artifacts):"
         echo "$found" | sed 's/^/     /'
         grep -m3 "ttesim fuzz check failed\|^SUMMARY\|runtime error" "$log" | sed 's/^/     /' || true

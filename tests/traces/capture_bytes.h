@@ -25,8 +25,8 @@ struct capture_bytes {
         u32(1);            // DLT_EN10MB
     }
     // A record header claiming caplen/len, followed by `data` bytes (maybe fewer than caplen).
-    capture_bytes& record(std::uint32_t caplen, std::uint32_t len, std::size_t data) {
-        u32(1);            // seconds
+    capture_bytes& record(std::uint32_t caplen, std::uint32_t len, std::size_t data, std::uint32_t seconds = 1) {
+        u32(seconds);
         u32(0);            // nanoseconds
         u32(caplen);
         u32(len);

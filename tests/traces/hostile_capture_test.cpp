@@ -14,6 +14,7 @@
 
 #include "tests/support/test_paths.h"
 #include "tests/traces/capture_bytes.h"
+#include "traces/delay_extractor.h"
 #include "traces/pcap_reader.h"
 
 namespace tte::traces {
@@ -107,6 +108,20 @@ TEST(HostileCapture, TheRecordLimitCountsRecords) {
     pcap_limits four;
     four.max_records = 4;
     EXPECT_EQ(error_of(path, four), "");
+}
+
+// A delay is the difference of two timestamps: both within 53 days of the time base
+// (INT64_MAX ps / 2 = 4611686.018 s, whole seconds below it: 4611685), so it never overflows.
+TEST(HostileCapture, TimestampsAreWithinHalfThePicosecondRange) {
+    const auto path = write("far_apart", capture_bytes(65535).record(64, 64, 64, 0).record(64, 64, 64, 4611685).bytes);
+    const auto both = extract_delays(read_pcap(path));
+    ASSERT_EQ(both.flows.size(), 1u);   // the same bytes twice: one foreign frame seen twice
+    EXPECT_EQ(both.flows[0].count, 1u);
+    EXPECT_EQ(both.flows[0].min, 4'611'685'000'000'000'000);
+    const auto over = write("too_far", capture_bytes(65535).record(64, 64, 64, 0).record(64, 64, 64, 4611686).bytes);
+    EXPECT_EQ(error_of(over), "cannot read capture " + over +
+                                  ": timestamp 4611686 s is more than 53 days from the time base 0 s (picoseconds of a "
+                                  "delay would overflow)");
 }
 
 TEST(HostileCapture, CapturesInMemoryHaveTheSameChecks) {

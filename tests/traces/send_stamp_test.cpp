@@ -76,7 +76,7 @@ TEST(WallClockCaptures, ReadAgainstATimeBase) {
         FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("106 days"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("53 days"), std::string::npos) << e.what();
     }
     ASSERT_EQ(traces::first_record_second(path), wall_s);
     const auto r = read_pcap(path, wall_s);
