@@ -35,7 +35,7 @@ struct scenario_limits {
     static constexpr std::size_t yaml_nodes = 200'000;   // scalars, lists and maps, every alias expanded
     static constexpr std::size_t text_bytes = std::size_t{4} << 20;   // of all scalars, every alias expanded
     static constexpr std::size_t nesting_depth = 32;     // lists and maps inside each other, as written
-    static constexpr std::size_t list_entries = 4096;    // elements of one list, keys of one map
+    static constexpr std::size_t list_entries = 65'536;  // elements of one list, keys of one map (the bench's 1024-ES cascade has 6144 VLs)
     static constexpr std::size_t errors = 100;           // diagnostics reported; the rest are counted
     // Rates, so a run costs bounded work per simulated second: no source produces frames more
     // often than one 64 B frame slot at 1 Gbit/s (672 ns; BE intervals, RC BAGs and intervals),

@@ -200,9 +200,9 @@ std::string list_of(std::size_t n) {
 TEST(Shape, ListsUpToTheLimitAreNotAShapeError) {
     const auto r = load(network + "x: " + list_of(scenario_limits::list_entries) + "\n");
     EXPECT_TRUE(starts_with(only_error(r), "11:1: x: unknown key 'x'")) << only_error(r);
-    // Entry 1 is at column 5 ("x: [0"), entry i at 5 + 2 (i - 1): entry 4097 at 8197.
+    // Entry 1 is at column 5 ("x: [0"), entry i at 5 + 2 (i - 1): entry 65537 at 131077.
     const auto longer = load(network + "x: " + list_of(scenario_limits::list_entries + 1) + "\n");
-    EXPECT_TRUE(starts_with(only_error(longer), "11:8197: x: a list of more than 4096 entries")) << only_error(longer);
+    EXPECT_TRUE(starts_with(only_error(longer), "11:131077: x: a list of more than 65536 entries")) << only_error(longer);
 }
 
 TEST(Shape, NodesAreCountedWithAliasesExpanded) {
