@@ -75,6 +75,9 @@ const std::vector<bench_case> all_cases = {
     {"scale_16", "scale:16", 1 * s, 100 * ms, {}, "cascaded star, 16 end systems, 1 leaf + core"},
     {"scale_128", "scale:128", 1 * s, 50 * ms, {}, "cascaded star, 128 end systems, 8 leaves + core"},
     {"scale_1024", "scale:1024", 1 * s, 10 * ms, {}, "cascaded star, 1024 end systems, 64 leaves + core"},
+    // The ACC case study (issue 7) adds, e.g.:
+    // {"acc_10ms", "topologies/acc_10ms.yaml", 100 * s, 10 * s, {}, "ACC, 10 ms control period, ODE plant"},
+    // and its targets in all_targets(): on_case("acc_10ms", trace_mode::off, "acc_10ms: CPU s", cpu_s, false, 1.0).
 };
 
 enum class trace_mode { off, pcap };
@@ -165,6 +168,7 @@ std::vector<target> all_targets() {
     const metric sim_per_wall = [](const bench_results&, const run_result& r) { return r.sim_per_wall(); };
     const metric ratio = [](const bench_results& b, const run_result& r) { return b.ratio(r); };
     const metric bytes_per_es = [](const bench_results& b, const run_result& r) { return b.bytes_per_es(r); };
+    [[maybe_unused]] const metric cpu_s = [](const bench_results&, const run_result& r) { return r.cpu_s; };
     std::vector<target> t = {
         on_case("star_sync", trace_mode::off, "star_sync, traces off: simulated s per wall s", sim_per_wall, true, 60),
         on_case("star_sync", trace_mode::pcap, "star_sync, pcap on every port: simulated s per wall s", sim_per_wall, true,
