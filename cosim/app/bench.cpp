@@ -170,7 +170,7 @@ std::vector<target> all_targets() {
     const metric sim_per_wall = [](const bench_results&, const run_result& r) { return r.sim_per_wall(); };
     const metric ratio = [](const bench_results& b, const run_result& r) { return b.ratio(r); };
     const metric bytes_per_es = [](const bench_results& b, const run_result& r) { return b.bytes_per_es(r); };
-    [[maybe_unused]] const metric cpu_s = [](const bench_results&, const run_result& r) { return r.cpu_s; };
+    const metric cpu_s = [](const bench_results&, const run_result& r) { return r.cpu_s; };
     std::vector<target> t = {
         on_case("star_sync", trace_mode::off, "star_sync, traces off: simulated s per wall s", sim_per_wall, true, 60),
         on_case("star_sync", trace_mode::pcap, "star_sync, pcap on every port: simulated s per wall s", sim_per_wall, true,
@@ -189,6 +189,9 @@ std::vector<target> all_targets() {
                  false, 1.3});
     t.push_back(on_case("scale_1024", trace_mode::off, "scale_1024, traces off: peak RSS bytes per end system",
                         bytes_per_es, false, 64 * 1024));
+    // Paper: about 102 s and 194 s of CPU for 100 s of ACC at 10 ms and 5 ms; the targets are 100x that.
+    t.push_back(on_case("acc_10ms", trace_mode::off, "acc_10ms, 100 s, traces off: CPU s", cpu_s, false, 1.0));
+    t.push_back(on_case("acc_5ms", trace_mode::off, "acc_5ms, 100 s, traces off: CPU s", cpu_s, false, 2.0));
     for (const auto& c : all_cases) t.push_back(pcap_cost(c.name, 2.0));
     return t;
 }
