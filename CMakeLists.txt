@@ -10,9 +10,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# .ci/sanitize builds build-asan with it and runs the whole suite there. UB aborts (no recovery),
+# so a finding fails its test instead of scrolling past in the log.
 option(TTESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TTESIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # libFuzzer targets of tests/fuzz (tests/fuzz/README.md): clang only, in a build directory of

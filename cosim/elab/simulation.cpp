@@ -164,6 +164,7 @@ run_report simulation::run(std::ostream& log) {
     if (vcd_) {
         sc_core::sc_close_vcd_trace_file(vcd_);
         vcd_ = nullptr;
+        rtos::blank_vcd_date(options_.out_dir + "/tasks.vcd");
     }
     if (timing_) {
         const std::string path = options_.out_dir + "/timing.svg";
@@ -193,6 +194,14 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
     out << "\n";
     if (stats_) stats_->print_summary(out);
     if (sync_trace_) sync_trace_->print_summary(out);
+    // The drifts the seed drew (or the scenario fixed), as they are at the end of the run.
+    out << "Clock drift at the end (ppm):";
+    for (const tte_device* d : top_->devices()) {
+        const double ppm = static_cast<double>(d->clock().drift_ppb()) / 1000.0;
+        out << " " << top_->names().devices[d->index()].name << " " << std::showpos << std::setprecision(3) << ppm
+            << std::noshowpos;
+    }
+    out << "\n";
     for (std::size_t i = 0; i < top_->nodes().size(); ++i) {
         rtos::rtos& pe = top_->nodes().pe(i);
         const auto& c = pe.stats();

@@ -25,4 +25,10 @@ class task_trace_vcd final : public task_observer {
     std::unique_ptr<int[]> misses_;
 };
 
+// SystemC writes the wall-clock date into the VCD header ($date ... $end), which would make two
+// runs of one scenario differ. This overwrites that date with blanks of the same length, in
+// place (the file can be large). A file without a $date block is left alone. Throws
+// std::runtime_error naming the file if it cannot be read or written.
+void blank_vcd_date(const std::string& path);
+
 } // namespace tte::rtos

@@ -73,5 +73,35 @@ TEST(task_trace, vcd_signals_with_a_hub) {
     EXPECT_EQ(rec.events.size(), 6u);   // the hub fed both observers
 }
 
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void write(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+// SystemC stamps the wall-clock date into the header: blanked, same length, nothing else touched.
+TEST(task_trace, vcd_date_is_blanked_in_place) {
+    const std::string dir = tte::test::scratch_dir("rtos_vcd_date");
+    const std::string header = "$date\n     Dec 13, 2026       15:17:50\n$end\n\n$version\n SystemC\n$end\n";
+    const std::string body = "#0\nb0 aaaaa\n#1000\nb1 aaaaa\n";
+    write(dir + "/a.vcd", header + body);
+    blank_vcd_date(dir + "/a.vcd");
+    EXPECT_EQ(slurp(dir + "/a.vcd"),
+              "$date\n                                \n$end\n\n$version\n SystemC\n$end\n" + body);
+    // Without a $date block (or with no $end after it) the file is left alone.
+    write(dir + "/b.vcd", "$version\n SystemC\n$end\n" + body);
+    blank_vcd_date(dir + "/b.vcd");
+    EXPECT_EQ(slurp(dir + "/b.vcd"), "$version\n SystemC\n$end\n" + body);
+    write(dir + "/c.vcd", "$date\n     Dec 13");
+    blank_vcd_date(dir + "/c.vcd");
+    EXPECT_EQ(slurp(dir + "/c.vcd"), "$date\n     Dec 13");
+    EXPECT_THROW(blank_vcd_date(dir + "/missing/x.vcd"), std::runtime_error);
+}
+
 } // namespace
 } // namespace tte::rtos::test
