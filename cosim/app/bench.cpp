@@ -25,6 +25,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "cosim/app/command_line.h"
 #include "cosim/bench/kernel_reference.h"
 #include "cosim/bench/scale_network.h"
 #include "cosim/elab/simulation.h"
@@ -37,9 +38,6 @@ namespace po = boost::program_options;
 namespace tte::app {
 namespace {
 
-constexpr int exit_ok = 0;
-constexpr int exit_failure = 1;
-constexpr int exit_bad_input = 2;
 
 // ------------------------------------------------------------------------------ the cases
 

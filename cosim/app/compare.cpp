@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "cosim/app/child_runs.h"
+#include "cosim/app/command_line.h"
 #include "traces/plot/svg_plot.h"
 
 namespace po = boost::program_options;
@@ -115,15 +116,7 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
         ("set", po::value<std::vector<std::string>>()->composing(), "override a value in every scenario (repeatable)")
         ("zoom", po::value<std::string>()->default_value("25,45"), "window of the zoomed plot, seconds 'FROM,TO'")
         ("jobs,j", po::value<unsigned>()->default_value(2), "runs in parallel");
-    po::options_description hidden;
-    hidden.add_options()("file", po::value<std::vector<std::string>>(), "scenario files");
-    po::positional_options_description pos;
-    pos.add("file", -1);
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parse_command(args, opts);
     if (vm.count("help")) {
         std::cout << "Usage: ttesim compare FILE... [options]\n\n"
                      "Runs each scenario (each needs a plant: section) in its own process, then prints one\n"
@@ -135,12 +128,12 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
                   << opts
                   << "\nExample: ttesim compare topologies/acc_ideal.yaml topologies/acc_10ms.yaml \\\n"
                      "           topologies/acc_10ms_sync.yaml topologies/acc_5ms.yaml --out out/acc\n";
-        return 0;
+        return exit_ok;
     }
-    const auto files = vm.count("file") ? vm["file"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    const auto files = positionals(vm);
     if (files.empty()) {
         std::cerr << "ttesim compare: expected one or more scenario files (see ttesim compare --help)\n";
-        return 2;
+        return exit_bad_input;
     }
     double zoom_from = 25, zoom_to = 45;
     {
@@ -149,7 +142,7 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
         std::istringstream in(z);
         if (!(in >> zoom_from >> comma >> zoom_to) || comma != ',' || zoom_to <= zoom_from) {
             std::cerr << "ttesim compare: --zoom expects 'FROM,TO' in seconds with FROM < TO, got '" << z << "'\n";
-            return 2;
+            return exit_bad_input;
         }
     }
     const std::string out = vm["out"].as<std::string>();
@@ -158,7 +151,7 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
     for (const std::string& f : files) {
         if (!fs::is_regular_file(f)) {
             std::cerr << "ttesim compare: cannot read '" << f << "'\n";
-            return 2;
+            return exit_bad_input;
         }
         variant v;
         v.name = fs::path(f).stem().string();
@@ -239,7 +232,7 @@ int cmd_compare(const std::vector<std::string>& args, const char* argv0) {
           "metrics window.\n\n"
        << "![host speed](velocity.svg)\n\n![host speed, zoom](velocity_zoom.svg)\n\n![gap](gap.svg)\n";
     std::cout << "outputs in " << out << " (compare.md, compare.csv, velocity.svg, velocity_zoom.svg, gap.svg)\n";
-    return all_ok ? 0 : 1;
+    return all_ok ? exit_ok : exit_failure;
 }
 
 } // namespace tte::app

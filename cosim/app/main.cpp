@@ -19,6 +19,7 @@
 #include <boost/program_options.hpp>
 #include <systemc>
 
+#include "cosim/app/command_line.h"
 #include "cosim/app/compare.h"
 #include "cosim/app/bench.h"
 #include "cosim/app/validate.h"
@@ -28,12 +29,13 @@
 
 namespace po = boost::program_options;
 using namespace tte;
+using app::exit_bad_input;
+using app::exit_failure;
+using app::exit_ok;
+using app::parse_command;
+using app::positionals;
 
 namespace {
-
-constexpr int exit_ok = 0;
-constexpr int exit_failure = 1;
-constexpr int exit_bad_input = 2;
 
 const char* const overview =
     "ttesim - co-simulation of time-triggered systems on a TTEthernet (SAE AS6802) network\n"
@@ -60,20 +62,6 @@ const char* const overview =
 void print_errors(const std::vector<cosim::diagnostic>& errors) {
     for (const auto& d : errors) std::cerr << d.to_string() << "\n";
     std::cerr << errors.size() << (errors.size() == 1 ? " error\n" : " errors\n");
-}
-
-// Parses a subcommand's options; every positional argument is collected as "file".
-po::variables_map parse_command(const std::vector<std::string>& args, const po::options_description& opts) {
-    po::options_description hidden;
-    hidden.add_options()("file", po::value<std::vector<std::string>>(), "scenario files");
-    po::positional_options_description pos;
-    pos.add("file", -1);
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-    return vm;
 }
 
 int cmd_check(const std::vector<std::string>& args) {
@@ -127,7 +115,7 @@ int cmd_delays(const std::vector<std::string>& args) {
                   << opts;
         return exit_ok;
     }
-    const auto files = vm.count("file") ? vm["file"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    const auto files = positionals(vm);
     if (files.empty() || files.size() > 2) {
         std::cerr << "ttesim delays: expected one or two capture files (see ttesim delays --help)\n";
         return exit_bad_input;
@@ -173,7 +161,7 @@ int cmd_run(const std::vector<std::string>& args) {
                   << "\nExample: ttesim run topologies/star.yaml --duration '1 s' --out out/star\n";
         return exit_ok;
     }
-    const auto files = vm.count("file") ? vm["file"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    const auto files = positionals(vm);
     if (files.size() != 1) {
         std::cerr << "ttesim run: expected exactly one scenario file (see ttesim run --help)\n";
         return exit_bad_input;

@@ -2,6 +2,7 @@
 #include "cosim/app/validate.h"
 
 #include "cosim/app/child_runs.h"
+#include "cosim/app/command_line.h"
 #include "cosim/app/measured_suite.h"
 
 #include <sys/wait.h>
@@ -31,9 +32,6 @@ namespace po = boost::program_options;
 namespace tte::app {
 namespace {
 
-constexpr int exit_ok = 0;
-constexpr int exit_failure = 1;
-constexpr int exit_bad_input = 2;
 
 struct bad_suite : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -302,15 +300,7 @@ int cmd_validate(const std::vector<std::string>& args, const char* argv0) {
          "folder holding the suites (default: ./validation, else next to the build)")
         ("jobs,j", po::value<unsigned>()->default_value(std::max(1u, std::thread::hardware_concurrency())),
          "simulator runs in parallel");
-    po::options_description hidden;
-    hidden.add_options()("suite", po::value<std::vector<std::string>>(), "suites");
-    po::positional_options_description pos;
-    pos.add("suite", -1);
-    po::options_description all;
-    all.add(opts).add(hidden);
-    po::variables_map vm;
-    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
-    po::notify(vm);
+    const po::variables_map vm = parse_command(args, opts, "suite");
     if (vm.count("help")) {
         std::cout << "Usage: ttesim validate [SUITE...] [options]\n\n"
                      "Runs validation suites (folders of validation/ with a README.md and a suite.yaml; all of\n"

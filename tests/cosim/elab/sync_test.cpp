@@ -148,8 +148,9 @@ TEST(sync_medium, a_late_sm_integrates_without_a_new_coldstart) {
     // Within one listen timeout plus the stable cycles: 50 + 1 + 1 + 3 cycles of 1 ms.
     EXPECT_LT(r.dev("sm6").first_stable, 56 * ps_per_ms);
     // Nobody else changed state after sm6 powered on: no new coldstart.
-    for (const auto& c : log.changes)
+    for (const auto& c : log.changes) {
         if (c.device != r.scenario.device_index("sm6")) EXPECT_LT(c.when, 50 * ps_per_ms) << c.reason;
+    }
 }
 
 TEST(sync_medium, one_fail_silent_sm_causes_no_restart_when_thresholds_allow) {
