@@ -129,6 +129,12 @@ class scenario_reader {
     void read_task_component(const map_view& m, node_task_config& t);
     void read_node_sensors(const located& at, node_config& n);
     void read_node_actuators(const located& at, node_config& n);
+    // `name`, `variable` (a plant output a sensor reads, or an input an actuator writes) and
+    // `signal` (default: the name) of a sensor or actuator entry.
+    void read_io_binding(const map_view& m, bool is_sensor, std::string& name, std::string& variable,
+                         std::string& signal);
+    // Reports a sensor or actuator name already used on node n; true if it was.
+    bool io_name_taken(const located& item, const node_config& n, const std::string& name);
     void read_node_isrs(const located& at, node_config& n);
     bool read_device_refs(const located& at, const node_config& n, bool sensors, std::vector<std::string>& out);
     void check_node_signals(const located& at, const node_config& n);
@@ -1772,10 +1778,39 @@ void scenario_reader::read_node_rtos(const located& at, node_config& n) {
     }
 }
 
+void scenario_reader::read_io_binding(const map_view& m, bool is_sensor, std::string& name, std::string& variable,
+                                      std::string& signal) {
+    if (auto v = m.require("name"))
+        if (auto x = detail::read_name(d_, *v)) name = *x;
+    if (auto v = m.require("variable")) {
+        if (auto x = detail::read_name(d_, *v)) {
+            variable = *x;
+            const auto sig = detail::signature_of(s_.plant);
+            const auto& known = is_sensor ? sig.outputs : sig.inputs;
+            if (!s_.plant.present)
+                d_.error(*v, std::string(is_sensor ? "sensor reads" : "actuator writes") + " plant variable '" + *x +
+                                 "' but the scenario has no plant: section");
+            else if (std::find(known.begin(), known.end(), *x) == known.end())
+                d_.error(*v, "the plant (" + s_.plant.model + ") has no " + (is_sensor ? "output" : "input") +
+                                 " variable '" + *x + "'");
+        }
+    }
+    signal = name;
+    if (auto v = m.get("signal"))
+        if (auto x = detail::read_name(d_, *v)) signal = *x;
+}
+
+bool scenario_reader::io_name_taken(const located& item, const node_config& n, const std::string& name) {
+    bool taken = false;
+    for (const sensor_config& o : n.sensors) taken = taken || o.name == name;
+    for (const actuator_config& o : n.actuators) taken = taken || o.name == name;
+    if (taken) d_.error(item, "duplicate device name '" + name + "' on node '" + n.device + "'");
+    return taken;
+}
+
 void scenario_reader::read_node_sensors(const located& at, node_config& n) {
     const auto items = detail::read_list(d_, at, "a list of sensors");
     if (!items) return;
-    const auto sig = detail::signature_of(s_.plant);
     for (const located& item : *items) {
         const map_view m(d_, item, {"name", "variable", "signal", "period", "offset", "irq", "clock", "drift", "noise"},
                          "a sensor map, e.g. { name: speed, variable: v_host, period: 10 ms, irq: 1 }");
@@ -1783,20 +1818,7 @@ void scenario_reader::read_node_sensors(const located& at, node_config& n) {
         sensor_config c;
         c.pos = item.pos;
         const std::size_t errors = d_.count();
-        if (auto v = m.require("name"))
-            if (auto x = detail::read_name(d_, *v)) c.name = *x;
-        if (auto v = m.require("variable")) {
-            if (auto x = detail::read_name(d_, *v)) {
-                c.variable = *x;
-                if (!s_.plant.present)
-                    d_.error(*v, "sensor reads plant variable '" + *x + "' but the scenario has no plant: section");
-                else if (std::find(sig.outputs.begin(), sig.outputs.end(), *x) == sig.outputs.end())
-                    d_.error(*v, "the plant (" + s_.plant.model + ") has no output variable '" + *x + "'");
-            }
-        }
-        c.signal = c.name;
-        if (auto v = m.get("signal"))
-            if (auto x = detail::read_name(d_, *v)) c.signal = *x;
+        read_io_binding(m, /*is_sensor=*/true, c.name, c.variable, c.signal);
         std::optional<located> period_at, offset_at;
         if ((period_at = m.require("period")))
             if (auto x = detail::read_positive_time(d_, *period_at)) c.period = *x;
@@ -1835,13 +1857,7 @@ void scenario_reader::read_node_sensors(const located& at, node_config& n) {
                                      format_time(s_.plant.step) + ": successive samples would read the same step");
             continue;
         }
-        bool dup = false;
-        for (const sensor_config& o : n.sensors) dup = dup || o.name == c.name;
-        for (const actuator_config& o : n.actuators) dup = dup || o.name == c.name;
-        if (dup) {
-            d_.error(item, "duplicate device name '" + c.name + "' on node '" + n.device + "'");
-            continue;
-        }
+        if (io_name_taken(item, n, c.name)) continue;
         rejected_devices_.erase(c.name);
         n.sensors.push_back(std::move(c));
     }
@@ -1850,38 +1866,18 @@ void scenario_reader::read_node_sensors(const located& at, node_config& n) {
 void scenario_reader::read_node_actuators(const located& at, node_config& n) {
     const auto items = detail::read_list(d_, at, "a list of actuators");
     if (!items) return;
-    const auto sig = detail::signature_of(s_.plant);
     for (const located& item : *items) {
         const map_view m(d_, item, {"name", "variable", "signal"}, "an actuator map, e.g. { name: throttle, variable: throttle }");
         if (!m.valid()) continue;
         actuator_config c;
         c.pos = item.pos;
         const std::size_t errors = d_.count();
-        if (auto v = m.require("name"))
-            if (auto x = detail::read_name(d_, *v)) c.name = *x;
-        if (auto v = m.require("variable")) {
-            if (auto x = detail::read_name(d_, *v)) {
-                c.variable = *x;
-                if (!s_.plant.present)
-                    d_.error(*v, "actuator writes plant variable '" + *x + "' but the scenario has no plant: section");
-                else if (std::find(sig.inputs.begin(), sig.inputs.end(), *x) == sig.inputs.end())
-                    d_.error(*v, "the plant (" + s_.plant.model + ") has no input variable '" + *x + "'");
-            }
-        }
-        c.signal = c.name;
-        if (auto v = m.get("signal"))
-            if (auto x = detail::read_name(d_, *v)) c.signal = *x;
+        read_io_binding(m, /*is_sensor=*/false, c.name, c.variable, c.signal);
         if (d_.count() != errors) {
             if (!c.name.empty()) rejected_devices_.insert(c.name);
             continue;
         }
-        bool dup = false;
-        for (const sensor_config& o : n.sensors) dup = dup || o.name == c.name;
-        for (const actuator_config& o : n.actuators) dup = dup || o.name == c.name;
-        if (dup) {
-            d_.error(item, "duplicate device name '" + c.name + "' on node '" + n.device + "'");
-            continue;
-        }
+        if (io_name_taken(item, n, c.name)) continue;
         n.actuators.push_back(std::move(c));
     }
 }
