@@ -81,7 +81,9 @@ void end_system_nic::b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time&
         ext->count = m.count;
         ext->received = m.received;
         ext->length = static_cast<std::uint32_t>(m.size);
-        if (m.valid()) std::memcpy(gp.get_data_ptr(), m.data, std::min<std::size_t>(m.size, gp.get_data_length()));
+        // memcpy with a null pointer is undefined even for 0 bytes (an empty message, no buffer).
+        const std::size_t n = std::min<std::size_t>(m.size, gp.get_data_length());
+        if (m.valid() && n > 0) std::memcpy(gp.get_data_ptr(), m.data, n);
     }
     gp.set_response_status(tlm::TLM_OK_RESPONSE);
 }

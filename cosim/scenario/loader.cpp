@@ -195,8 +195,15 @@ void scenario_reader::read(const YAML::Node& root) {
     if (!m.valid()) return;
     if (auto v = m.require("name"); v)
         if (auto n = detail::read_name(d_, *v)) s_.name = *n;
-    if (auto v = m.require("duration"); v)
-        if (auto t = detail::read_positive_time(d_, *v)) s_.duration = *t;
+    if (auto v = m.require("duration"); v) {
+        if (auto t = detail::read_positive_time(d_, *v)) {
+            if (*t > scenario_limits::max_duration)
+                d_.error(*v, "duration " + format_time(*t) + " is longer than the longest run, 30 days (" +
+                                 format_time(scenario_limits::max_duration) +
+                                 "): local clock times must stay within 64-bit picoseconds");
+            else s_.duration = *t;
+        }
+    }
     if (auto v = m.get("seed"))
         if (auto n = detail::read_integer(d_, *v, 0, std::numeric_limits<std::uint64_t>::max())) s_.seed = *n;
     if (auto v = m.require("network")) read_network(*v);

@@ -43,6 +43,9 @@ struct scenario_limits {
     // million times per simulated second.
     static constexpr ps_t min_frame_interval = frame_slot_time(min_frame_bytes, 1'000'000'000);
     static constexpr ps_t min_period = ps_per_us;
+    // The longest run: local clocks (drift below 100 %, so at most twice simulation time, plus
+    // their corrections) must stay within 64-bit picoseconds (±106 days).
+    static constexpr ps_t max_duration = 30LL * 86'400 * ps_per_s;
 };
 
 struct load_options {

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,11 +55,46 @@ TEST(cli, check_accepts_the_shipped_topologies) {
     EXPECT_NE(out.find("star.yaml: OK"), std::string::npos) << out;
 }
 
+// "FILE.yaml:LINE:COLUMN: key.path: message". Checked by hand, not with std::regex: its
+// recursive matcher needs stack in proportion to the line, and hostile files make long lines.
+bool is_diagnostic(const std::string& line) {
+    std::size_t i = line.find(".yaml:");
+    if (i == std::string::npos || line.find(':') < i) return false;
+    i += 6;
+    const auto digits_then_colon = [&] {
+        const std::size_t from = i;
+        while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
+        return i > from && i < line.size() && line[i++] == ':';
+    };
+    if (!digits_then_colon() || !digits_then_colon()) return false;
+    if (i >= line.size() || line[i++] != ' ') return false;
+    const std::size_t path_end = line.find(": ", i);
+    if (path_end == std::string::npos || path_end == i || line.find(' ', i) < path_end) return false;
+    return path_end + 2 < line.size();
+}
+
+bool is_error_count(const std::string& line) {
+    std::size_t i = 0;
+    while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
+    return i > 0 && (line.substr(i) == " error" || line.substr(i) == " errors");
+}
+
+TEST(cli, diagnostic_form_is_recognised_exactly) {
+    EXPECT_TRUE(is_diagnostic("a/b.yaml:5:11: duration: negative time"));
+    EXPECT_FALSE(is_diagnostic("a/b.yaml:5: duration: negative time"));
+    EXPECT_FALSE(is_diagnostic("a/b.yaml:5:x: duration: negative time"));
+    EXPECT_FALSE(is_diagnostic("a/b.yaml:5:11: two words: message"));
+    EXPECT_FALSE(is_diagnostic("a/b.yaml:5:11: duration:"));
+    EXPECT_FALSE(is_diagnostic("x: a/b.yaml:5:11: duration: m"));
+    EXPECT_TRUE(is_error_count("3 errors"));
+    EXPECT_TRUE(is_error_count("1 error"));
+    EXPECT_FALSE(is_error_count("errors"));
+}
+
 // Every file in tests/cosim/scenario/broken/ and hostile/ is rejected with exit 2, and every
 // message has the form file:line:column: key.path: message.
 void check_rejects_every_file_with_positions(const std::string& dir, int at_least) {
     namespace fs = std::filesystem;
-    const std::regex form(R"(^[^:]+\.yaml:\d+:\d+: [^ ]+: .+$)");
     int files = 0;
     for (const auto& e : fs::directory_iterator(source_path(dir))) {
         if (e.path().extension() != ".yaml") continue;
@@ -69,8 +104,8 @@ void check_rejects_every_file_with_positions(const std::string& dir, int at_leas
         EXPECT_EQ(rc, 2) << e.path() << "\n" << out;
         int messages = 0;
         for (const auto& line : split(out, '\n')) {
-            if (line.empty() || std::regex_match(line, std::regex(R"(^\d+ errors?$)"))) continue;
-            EXPECT_TRUE(std::regex_match(line, form)) << e.path() << ": '" << line << "'";
+            if (line.empty() || is_error_count(line)) continue;
+            EXPECT_TRUE(is_diagnostic(line)) << e.path() << ": '" << line << "'";
             ++messages;
         }
         EXPECT_GE(messages, 1) << e.path();

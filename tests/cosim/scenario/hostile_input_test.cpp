@@ -291,5 +291,26 @@ TEST(Rates, TtScheduleOfAtMostAMillionTransmissions) {
         << only_error(load(over));
 }
 
+// Local clocks run at most twice simulation time (drift < 100 %): a run of at most 30 days keeps
+// every local time within 64-bit picoseconds (2^63 ps = 106.75 days).
+TEST(Time, RunsOfAtMostThirtyDays) {
+    ASSERT_EQ(scenario_limits::max_duration, 2'592'000LL * 1'000'000'000'000LL);
+    ASSERT_LT(2 * scenario_limits::max_duration + scenario_limits::max_duration / 10, INT64_MAX);
+    const auto run = [](const std::string& duration) {
+        std::string text = network;
+        text.replace(text.find("duration: 1 s"), 13, "duration: " + duration);
+        return text;
+    };
+    EXPECT_TRUE(load(run("2592000 s")).ok()) << all_errors(load(run("2592000 s")));
+    const std::string by_1ps = run("2592000.000000000001 s");
+    const std::string e = only_error(load(by_1ps));
+    EXPECT_TRUE(starts_with(e, at(by_1ps, "2592000.0") + ": duration: duration ")) << e;
+    EXPECT_NE(e.find("is longer than the longest run, 30 days"), std::string::npos) << e;
+    const std::string over = run("2592001 s");
+    EXPECT_TRUE(starts_with(only_error(load(over)),
+                            at(over, "2592001 s") + ": duration: duration 2592001 s is longer than the longest run"))
+        << only_error(load(over));
+}
+
 } // namespace
 } // namespace tte::cosim

@@ -68,8 +68,10 @@ TEST(local_clock, ticks_quantise_local_time) {
 // The conversions avoid a 128-bit division; they must agree with the defining formulas
 // local = base + trunc(elapsed * (1e9 + drift) / 1e9) and sim_at = the earliest instant
 // reaching a local time, for drifts of both signs, corrections of both signs and elapsed
-// times up to 100 days, including instants before the last correction (where only the
-// formulas, not the earliest-instant property, are defined).
+// times up to 40 days, including instants before the last correction (where only the
+// formulas, not the earliest-instant property, are defined). 40 days covers the longest run
+// (scenario_limits::max_duration, 30 days) while a clock at almost twice the rate stays within
+// 64-bit picoseconds (2^63 ps = 106.75 days); beyond it the local time itself overflows.
 TEST(local_clock, conversions_agree_with_the_defining_formulas) {
     std::uint64_t x = 0x9e3779b97f4a7c15ULL;   // xorshift: a fixed, reproducible sequence
     const auto next = [&] {
@@ -87,7 +89,7 @@ TEST(local_clock, conversions_agree_with_the_defining_formulas) {
         const __int128 before = static_cast<__int128>(base_sim) * (1'000'000'000 + ppb) / 1'000'000'000;
         const ps_t base_local = static_cast<ps_t>(before) + step;
         for (int i = 0; i < 20000; ++i) {
-            const ps_t span = static_cast<ps_t>(next() % (100ULL * 86400 * ps_per_s)) >> (next() % 40);
+            const ps_t span = static_cast<ps_t>(next() % (40ULL * 86400 * ps_per_s)) >> (next() % 40);
             const ps_t sim = (next() & 1) ? base_sim + span : base_sim - span;
             const __int128 e = sim - base_sim;
             const ps_t expect = base_local + static_cast<ps_t>(e * (1'000'000'000 + ppb) / 1'000'000'000);
