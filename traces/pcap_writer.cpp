@@ -119,6 +119,12 @@ void pcap_capture::on_receive(port_id at, const frame& f, ps_t first_bit, ps_t l
     advance(last_bit);
 }
 
+void pcap_capture::on_corrupt(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) {
+    if (!is_open()) return;
+    if (captures(at)) add_record(at, f, first_bit, false, true);
+    advance(last_bit);
+}
+
 // Other hooks carry no frame for the capture but tell the time, so records leave sooner.
 void pcap_capture::on_drop(port_id, const frame&, drop_reason, ps_t when) {
     if (is_open()) advance(when);
@@ -141,7 +147,7 @@ pcap_capture::record* pcap_capture::take_free_record() {
     return r;
 }
 
-void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit) {
+void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt) {
     if (f.size > max_frame_bytes)
         throw std::length_error("pcap capture " + path_ + ": frame of " + std::to_string(f.size) +
                                 " bytes exceeds " + std::to_string(max_frame_bytes));
@@ -157,6 +163,8 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     r->source = &f;
     r->is_transmit = is_transmit;
     r->length = static_cast<std::uint32_t>(encode_frame_prefix(f, r->bytes(), snaplen_ ? snaplen_ : max_frame_bytes));
+    if (corrupt && r->length == f.size)
+        for (std::uint32_t i = r->length - fcs_bytes; i < r->length; ++i) r->bytes()[i] ^= 0xff;
     heap_.push_back(r);
     std::push_heap(heap_.begin(), heap_.end(), later_than{});
 }

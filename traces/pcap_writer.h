@@ -53,6 +53,10 @@ class pcap_capture : public tte::network_observer {
     void on_transmit(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) override;
     void on_abort(port_id at, const frame& f, ps_t first_bit, ps_t when) override;
     void on_receive(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) override;
+    // A reception with a bad FCS (corruption fault): recorded like one, with the FCS bytes
+    // inverted so that Wireshark flags it (when the record holds the FCS, i.e. no snap length
+    // cuts it off).
+    void on_corrupt(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) override;
     void on_drop(port_id at, const frame& f, drop_reason why, ps_t when) override;
     void on_deliver(std::uint16_t device, const frame& f, ps_t when) override;
 
@@ -75,7 +79,7 @@ class pcap_capture : public tte::network_observer {
     struct record;
 
     bool captures(port_id at) const;
-    void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit);
+    void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt = false);
     record* take_free_record();
     void advance(ps_t event_time);
     void write_older_than(ps_t limit);

@@ -62,6 +62,10 @@ void sync_trace::precision_sample(ps_t when, ps_t spread, std::size_t devices) {
     row(when, "*", "precision", "", n.c_str(), spread, "");
 }
 
+void sync_trace::fault_marker(ps_t when, const std::string& target, bool start, const std::string& what) {
+    row(when, target, "fault", "", start ? "start" : "end", 0, what.c_str());
+}
+
 const sync_trace::device_summary* sync_trace::device(std::uint16_t d) const {
     auto it = devices_.find(d);
     return it == devices_.end() ? nullptr : &it->second;

@@ -4,7 +4,9 @@
 //   time_ps,device,event,from,to,value_ps,reason
 // event = state (from/to = state names), clock (value = the step, local += value), or
 // precision (device "*": value = largest difference between the local clocks of the
-// devices in SYNC/STABLE at that instant, to = their count). It also keeps what the run
+// devices in SYNC/STABLE at that instant, to = their count), or fault (a scripted fault
+// starts or ends: device = its device or link "a-b", to = start|end, reason = the fault).
+// It also keeps what the run
 // summary prints: when each device first reached STABLE, restarts, worst precision.
 #include <cstdio>
 #include <map>
@@ -29,6 +31,8 @@ class sync_trace : public tte::network_observer {
     void on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) override;
     // From the precision monitor: `spread` over `devices` synchronised devices at `when`.
     void precision_sample(ps_t when, ps_t spread, std::size_t devices);
+    // A scripted fault starts or ends (a marker row).
+    void fault_marker(ps_t when, const std::string& target, bool start, const std::string& what);
 
     struct device_summary {
         sync_state state = sync_state::init;

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -53,17 +54,31 @@ struct run_spec {
     }
 };
 
-enum class check_kind { equal, at_most };
+enum class check_kind { equal, at_most, at_least };
+
+// Filters of a `drops` case (drops.csv rows) and of a `sync` case (sync.csv rows).
+struct drop_filter {
+    std::optional<std::string> reason, device, port, cls, fault;   // fault "*": any fault
+    std::optional<std::uint16_t> vl;
+    std::optional<ps_t> from, until;   // time window [from, until]
+};
+struct sync_query {
+    std::vector<std::string> devices;   // empty: every device
+    ps_t from = 0;                      // rows at or after this instant
+};
 
 struct test_case {
     std::string name;
-    std::string measure;          // latency | pcap_delay | send_stamp
+    std::string fault;            // faults matrix: the fault the row is about
+    std::string measure;          // latency | pcap_delay | send_stamp | drops | sync
     traffic_class cls = traffic_class::tt;
     std::uint16_t vl = 0;
     std::string destination;      // latency: destination device
     std::string from, to;         // pcap_delay: capture points; send_stamp: `to` only
-    std::string stat;             // min | mean | max | jitter | count
+    std::string stat;             // min | mean | max | jitter | count; sync: see sync_stats
     bool is_count = false;
+    drop_filter drops;
+    sync_query sync;
     long double expected = 0;     // ps, or a count
     long double tolerance = 0;
     check_kind check = check_kind::equal;
@@ -79,8 +94,14 @@ struct test_case {
 
 struct suite {
     std::string name, title, dir;
+    bool matrix = false;          // `kind: faults`: printed as fault, expected, observed, result
     std::vector<test_case> cases;
 };
+
+// sync measures: counts, except the times.
+const std::vector<std::string> sync_stats{"restarts", "unsynchronised_at_end", "worst_precision", "largest_correction",
+                                          "stable_after"};
+bool sync_stat_is_count(const std::string& s) { return s == "restarts" || s == "unsynchronised_at_end"; }
 
 std::string at(const YAML::Node& n, const std::string& file) {
     const auto m = n.Mark();
@@ -132,29 +153,73 @@ suite load_suite(const std::string& name, const std::string& dir, std::vector<ru
     s.name = name;
     s.dir = dir;
     s.title = root["title"] ? root["title"].as<std::string>() : name;
+    s.matrix = root["kind"] && root["kind"].as<std::string>() == "faults";
     const YAML::Node cases = root["cases"];
     if (!cases || !cases.IsSequence() || cases.size() == 0) throw bad_suite(file + ": 'cases' must be a non-empty list");
     for (const auto& c : cases) {
         test_case t;
         t.name = required(c, "name", file);
         t.measure = required(c, "measure", file);
-        if (t.measure != "latency" && t.measure != "pcap_delay" && t.measure != "send_stamp")
-            throw bad_suite(at(c, file) + "measure must be latency, pcap_delay or send_stamp");
-        t.cls = class_of(required(c, "class", file), c, file);
-        const auto vl = cosim::parse_integer(required(c, "vl", file));
-        if (!vl || *vl > 0xffff) throw bad_suite(at(c["vl"], file) + "vl: not a 16-bit integer");
-        t.vl = static_cast<std::uint16_t>(*vl);
-        t.stat = required(c, "stat", file);
-        if (t.stat != "min" && t.stat != "mean" && t.stat != "max" && t.stat != "jitter" && t.stat != "count")
-            throw bad_suite(at(c, file) + "stat must be min, mean, max, jitter or count");
-        t.is_count = t.stat == "count";
+        if (t.measure != "latency" && t.measure != "pcap_delay" && t.measure != "send_stamp" && t.measure != "drops" &&
+            t.measure != "sync")
+            throw bad_suite(at(c, file) + "measure must be latency, pcap_delay, send_stamp, drops or sync");
+        if (c["fault"]) t.fault = c["fault"].as<std::string>();
+        const auto time_of = [&](const char* key) {
+            const auto v = cosim::parse_time(c[key].as<std::string>(), false);
+            if (!v) throw bad_suite(at(c[key], file) + key + ": " + v.error);
+            return *v;
+        };
+        if (t.measure == "drops") {
+            // Every row of drops.csv that matches all the given filters.
+            t.stat = "count";
+            t.is_count = true;
+            for (const char* key : {"reason", "device", "port", "class", "caused_by"})
+                if (c[key]) {
+                    const std::string v = c[key].as<std::string>();
+                    if (std::string(key) == "reason") t.drops.reason = v;
+                    else if (std::string(key) == "device") t.drops.device = v;
+                    else if (std::string(key) == "port") t.drops.port = v;
+                    else if (std::string(key) == "class") t.drops.cls = v;
+                    else t.drops.fault = v;
+                }
+            if (c["vl"]) {
+                const auto vl = cosim::parse_integer(c["vl"].as<std::string>());
+                if (!vl || *vl > 0xffff) throw bad_suite(at(c["vl"], file) + "vl: not a 16-bit integer");
+                t.drops.vl = static_cast<std::uint16_t>(*vl);
+            }
+            if (c["from"]) t.drops.from = time_of("from");
+            if (c["until"]) t.drops.until = time_of("until");
+        } else if (t.measure == "sync") {
+            t.stat = required(c, "stat", file);
+            if (std::find(sync_stats.begin(), sync_stats.end(), t.stat) == sync_stats.end())
+                throw bad_suite(at(c, file) + "a sync stat is restarts, unsynchronised_at_end, worst_precision, "
+                                              "largest_correction or stable_after");
+            t.is_count = sync_stat_is_count(t.stat);
+            if (c["devices"]) for (const auto& d : c["devices"]) t.sync.devices.push_back(d.as<std::string>());
+            if (c["device"]) t.sync.devices.push_back(c["device"].as<std::string>());
+            if (c["from"]) t.sync.from = time_of("from");
+            if (t.stat == "stable_after" && (t.sync.devices.size() != 1 || !c["from"]))
+                throw bad_suite(at(c, file) + "stable_after needs one 'device' and 'from' (the instant it counts from)");
+        } else {
+            t.cls = class_of(required(c, "class", file), c, file);
+            const auto vl = cosim::parse_integer(required(c, "vl", file));
+            if (!vl || *vl > 0xffff) throw bad_suite(at(c["vl"], file) + "vl: not a 16-bit integer");
+            t.vl = static_cast<std::uint16_t>(*vl);
+            t.stat = required(c, "stat", file);
+            if (t.stat != "min" && t.stat != "mean" && t.stat != "max" && t.stat != "jitter" && t.stat != "count")
+                throw bad_suite(at(c, file) + "stat must be min, mean, max, jitter or count");
+            t.is_count = t.stat == "count";
+        }
         t.expected = value_of(c["expected"] ? c["expected"] : YAML::Node(), t.is_count, file, "expected");
         t.tolerance = c["tolerance"] ? value_of(c["tolerance"], t.is_count, file, "tolerance") : 0;
         const std::string check = c["check"] ? c["check"].as<std::string>() : "equal";
         if (check == "equal") t.check = check_kind::equal;
         else if (check == "at_most") t.check = check_kind::at_most;
-        else throw bad_suite(at(c, file) + "check must be equal or at_most");
+        else if (check == "at_least") t.check = check_kind::at_least;
+        else throw bad_suite(at(c, file) + "check must be equal, at_most or at_least");
         t.source = c["source"] ? c["source"].as<std::string>() : "";
+        if (s.matrix && (t.fault.empty() || t.source.empty()))
+            throw bad_suite(at(c, file) + "a faults case names its 'fault' and the 'source' of its expectation");
 
         run_spec r;
         const fs::path scen = fs::path(dir) / required(c, "scenario", file);
@@ -165,6 +230,8 @@ suite load_suite(const std::string& name, const std::string& dir, std::vector<ru
         if (t.measure == "latency") {
             t.destination = required(c, "destination", file);
             r.sets.push_back("traces.pcap=[]");   // latency.csv is all we need
+        } else if (t.measure == "drops" || t.measure == "sync") {
+            r.sets.push_back("traces.pcap=[]");   // drops.csv / sync.csv; the same run as a latency case
         } else if (t.measure == "pcap_delay") {
             t.from = required(c, "from", file);
             t.to = required(c, "to", file);
@@ -195,12 +262,116 @@ void execute(std::vector<run_spec>& runs, const std::string& self, unsigned jobs
     for (std::size_t i = 0; i < runs.size(); ++i) runs[i].status = children[i].status;
 }
 
+// The first `n` comma-separated fields of a CSV line; the last one keeps the rest of the line.
+std::vector<std::string> fields(const std::string& line, std::size_t n) {
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    while (f.size() + 1 < n) {
+        const auto comma = line.find(',', start);
+        if (comma == std::string::npos) break;
+        f.push_back(line.substr(start, comma - start));
+        start = comma + 1;
+    }
+    f.push_back(line.substr(start));
+    return f;
+}
+
+// drops: the rows of drops.csv (time_ps,device,port,event,class,vl,seq,reason,fault) that
+// pass every filter of the case.
+bool count_drops(const test_case& t, const run_spec& r, long double& value, std::string& why) {
+    std::ifstream in(r.dir + "/drops.csv");
+    std::string line;
+    if (!std::getline(in, line) || line != "time_ps,device,port,event,class,vl,seq,reason,fault") {
+        why = "no drops.csv with the expected header in " + r.dir;
+        return false;
+    }
+    const drop_filter& q = t.drops;
+    std::uint64_t n = 0;
+    while (std::getline(in, line)) {
+        const auto f = fields(line, 9);
+        if (f.size() != 9 || f[3] != "drop") continue;
+        const ps_t when = std::stoll(f[0]);
+        if ((q.from && when < *q.from) || (q.until && when > *q.until)) continue;
+        if ((q.device && f[1] != *q.device) || (q.port && f[2] != *q.port) || (q.cls && f[4] != *q.cls) ||
+            (q.reason && f[7] != *q.reason) || (q.vl && f[5] != std::to_string(*q.vl)))
+            continue;
+        if (q.fault && (*q.fault == "*" ? f[8].empty() : f[8] != *q.fault)) continue;
+        ++n;
+    }
+    value = static_cast<long double>(n);
+    return true;
+}
+
+// sync: a figure of sync.csv (time_ps,device,event,from,to,value_ps,reason).
+bool sync_figure(const test_case& t, const run_spec& r, long double& value, std::string& why) {
+    std::ifstream in(r.dir + "/sync.csv");
+    std::string line;
+    if (!std::getline(in, line) || line.rfind("time_ps,device,event,from,to,value_ps,reason", 0) != 0) {
+        why = "no sync.csv in " + r.dir + " (does the scenario set traces.sync?)";
+        return false;
+    }
+    const auto wanted = [&](const std::string& d) {
+        return t.sync.devices.empty() || std::find(t.sync.devices.begin(), t.sync.devices.end(), d) != t.sync.devices.end();
+    };
+    const auto up = [](const std::string& s) { return s == "SYNC" || s == "STABLE"; };
+    struct dev_state {
+        std::string state = "INIT";
+        ps_t synchronised_since = -1;
+    };
+    std::map<std::string, dev_state> devs;
+    long double result = 0;
+    bool found = false;
+    while (std::getline(in, line)) {
+        const auto f = fields(line, 7);
+        if (f.size() != 7) continue;
+        const ps_t when = std::stoll(f[0]);
+        const std::string& dev = f[1];
+        const std::string& event = f[2];
+        if (event == "state") {
+            dev_state& d = devs[dev];
+            if (up(f[4]) && !up(f[3])) d.synchronised_since = when;
+            d.state = f[4];
+            if (!wanted(dev) || when < t.sync.from) continue;
+            const bool was_up = f[3] == "SYNC" || f[3] == "STABLE" || f[3] == "TENTATIVE_SYNC";
+            if (t.stat == "restarts" && was_up && (f[4] == "INTEGRATE" || f[4] == "UNSYNC")) result += 1;
+            if (t.stat == "stable_after" && !found && f[4] == "STABLE") {
+                result = static_cast<long double>(when - t.sync.from);
+                found = true;
+            }
+        } else if (event == "clock" && t.stat == "largest_correction") {
+            const dev_state& d = devs[dev];
+            // A correction: a step while synchronised, not the adoption step at the instant of entry.
+            if (wanted(dev) && when >= t.sync.from && up(d.state) && when > d.synchronised_since)
+                result = std::max(result, std::fabs(static_cast<long double>(std::stoll(f[5]))));
+        } else if (event == "precision" && t.stat == "worst_precision" && when >= t.sync.from) {
+            result = std::max(result, static_cast<long double>(std::stoll(f[5])));
+        }
+    }
+    if (t.stat == "unsynchronised_at_end") {
+        for (const auto& [name, d] : devs)
+            if (wanted(name) && !up(d.state)) result += 1;
+        for (const auto& name : t.sync.devices)
+            if (!devs.count(name)) {
+                why = "no state of '" + name + "' in " + r.dir + "/sync.csv";
+                return false;
+            }
+    }
+    if (t.stat == "stable_after" && !found) {
+        why = t.sync.devices.front() + " never STABLE after " + std::to_string(t.sync.from) + " ps";
+        return false;
+    }
+    value = result;
+    return true;
+}
+
 // The case's value in one run; false with `why` when it cannot be had.
 bool measure(const test_case& t, const run_spec& r, long double& value, std::string& why) {
     if (r.status != 0) {
         why = "run failed (exit " + std::to_string(r.status) + "), see " + r.dir + "/run.log";
         return false;
     }
+    if (t.measure == "drops") return count_drops(t, r, value, why);
+    if (t.measure == "sync") return sync_figure(t, r, value, why);
     std::uint64_t count = 0;
     long double mn = 0, mean = 0, mx = 0;
     if (t.measure == "latency") {
@@ -271,12 +442,43 @@ std::string show_error(long double v, bool is_count) {
 }
 
 std::string show_tolerance(const test_case& t) {
-    std::string s = t.check == check_kind::at_most ? "<= expected" : "";
+    std::string s = t.check == check_kind::at_most ? "<= expected" : t.check == check_kind::at_least ? ">= expected" : "";
     char buf[64];
     if (t.is_count) std::snprintf(buf, sizeof buf, "%.0Lf", t.tolerance);
     else std::snprintf(buf, sizeof buf, "%.0Lf ps", t.tolerance);
     if (t.check == check_kind::at_most) return t.tolerance == 0 ? s : s + " + " + buf;
+    if (t.check == check_kind::at_least) return t.tolerance == 0 ? s : s + " - " + buf;
     return std::string("+/- ") + buf;
+}
+
+// The expectation as a relation: "= 20", "<= 4.0066 ms", "0 +/- 80 ps".
+std::string show_expectation(const test_case& t) {
+    std::string e = (t.check == check_kind::at_most ? "<= " : t.check == check_kind::at_least ? ">= " : "= ") +
+                    show(t.expected, t.is_count);
+    if (t.tolerance != 0) e += " (tol " + show_tolerance(t) + ")";
+    return e;
+}
+
+// The faults matrix (`kind: faults`): fault, case, expected, observed, PASS/FAIL; the source of
+// each expectation goes into the report.
+void print_matrix(const suite& s, std::ostream& md) {
+    std::cout << "suite " << s.name << ": " << s.title << "\n";
+    char line[640];
+    std::snprintf(line, sizeof line, "  %-30s %-30s %26s %20s  %s\n", "fault", "case", "expected", "observed", "result");
+    std::cout << line;
+    md << "## Suite `" << s.name << "`: " << s.title << "\n\n"
+       << "See `" << s.dir << "/README.md` for each fault, its expected outcome and how it is derived.\n\n"
+       << "| fault | case | expected | observed | result | source |\n"
+       << "|---|---|---:|---:|---|---|\n";
+    for (const auto& t : s.cases) {
+        const std::string obs = t.have_value ? show(t.simulated, t.is_count) : "-";
+        std::snprintf(line, sizeof line, "  %-30s %-30s %26s %20s  %s\n", t.fault.c_str(), t.name.c_str(),
+                      show_expectation(t).c_str(), obs.c_str(), t.ok ? "PASS" : "FAIL");
+        std::cout << line;
+        if (!t.note.empty()) std::cout << "      " << t.note << "\n";
+        md << "| " << t.fault << " | " << t.name << " | " << show_expectation(t) << " | " << obs << " | "
+           << (t.ok ? "PASS" : "**FAIL**") << " | " << t.source << (t.note.empty() ? "" : " (" + t.note + ")") << " |\n";
+    }
 }
 
 std::string find_suites_dir(const std::string& given, const char* argv0) {
@@ -387,32 +589,38 @@ int cmd_validate(const std::vector<std::string>& args, const char* argv0) {
                 t.have_value = true;
                 t.simulated = v - m;
                 const long double err = t.simulated - t.expected;
-                t.ok = t.check == check_kind::equal ? std::fabs(err) <= t.tolerance : err <= t.tolerance;
+                t.ok = t.check == check_kind::equal     ? std::fabs(err) <= t.tolerance
+                       : t.check == check_kind::at_most ? err <= t.tolerance
+                                                        : -err <= t.tolerance;
             }
             passed += t.ok;
             all_ok = all_ok && t.ok;
         }
-        // Console table.
-        std::cout << "suite " << s.name << ": " << s.title << "\n";
-        char line[512];
-        std::snprintf(line, sizeof line, "  %-34s %20s %20s %16s %22s  %s\n", "case", "expected", "simulated", "error",
-                      "tolerance", "result");
-        std::cout << line;
-        md << "## Suite `" << s.name << "`: " << s.title << "\n\n"
-           << "See `" << s.dir << "/README.md` for what is compared and where the expected values come from.\n\n"
-           << "| case | expected | simulated | error | tolerance | result | source |\n"
-           << "|---|---:|---:|---:|---|---|---|\n";
-        for (const auto& t : s.cases) {
-            const std::string sim = t.have_value ? show(t.simulated, t.is_count) : "-";
-            const std::string err = t.have_value ? show_error(t.simulated - t.expected, t.is_count) : "-";
-            std::snprintf(line, sizeof line, "  %-34s %20s %20s %16s %22s  %s\n", t.name.c_str(),
-                          show(t.expected, t.is_count).c_str(), sim.c_str(), err.c_str(), show_tolerance(t).c_str(),
-                          t.ok ? "PASS" : "FAIL");
+        if (s.matrix) {
+            print_matrix(s, md);
+        } else {
+            // Console table.
+            std::cout << "suite " << s.name << ": " << s.title << "\n";
+            char line[512];
+            std::snprintf(line, sizeof line, "  %-34s %20s %20s %16s %22s  %s\n", "case", "expected", "simulated", "error",
+                          "tolerance", "result");
             std::cout << line;
-            if (!t.note.empty()) std::cout << "      " << t.note << "\n";
-            md << "| " << t.name << " | " << show(t.expected, t.is_count) << " | " << sim << " | " << err << " | "
-               << show_tolerance(t) << " | " << (t.ok ? "PASS" : "**FAIL**") << " | " << t.source
-               << (t.note.empty() ? "" : " (" + t.note + ")") << " |\n";
+            md << "## Suite `" << s.name << "`: " << s.title << "\n\n"
+               << "See `" << s.dir << "/README.md` for what is compared and where the expected values come from.\n\n"
+               << "| case | expected | simulated | error | tolerance | result | source |\n"
+               << "|---|---:|---:|---:|---|---|---|\n";
+            for (const auto& t : s.cases) {
+                const std::string sim = t.have_value ? show(t.simulated, t.is_count) : "-";
+                const std::string err = t.have_value ? show_error(t.simulated - t.expected, t.is_count) : "-";
+                std::snprintf(line, sizeof line, "  %-34s %20s %20s %16s %22s  %s\n", t.name.c_str(),
+                              show(t.expected, t.is_count).c_str(), sim.c_str(), err.c_str(), show_tolerance(t).c_str(),
+                              t.ok ? "PASS" : "FAIL");
+                std::cout << line;
+                if (!t.note.empty()) std::cout << "      " << t.note << "\n";
+                md << "| " << t.name << " | " << show(t.expected, t.is_count) << " | " << sim << " | " << err << " | "
+                   << show_tolerance(t) << " | " << (t.ok ? "PASS" : "**FAIL**") << " | " << t.source
+                   << (t.note.empty() ? "" : " (" + t.note + ")") << " |\n";
+            }
         }
         std::cout << "  " << passed << "/" << s.cases.size() << " passed\n\n";
         md << "\n" << passed << " of " << s.cases.size() << " cases pass.\n\n";

@@ -278,21 +278,112 @@ network_top::network_top(sc_core::sc_module_name name, const scenario& s) : sc_c
     if (s.plant.present) plant_ = std::make_unique<physical_layer>(s.plant);
     nodes_ = std::make_unique<node_set>(s, devices(), plant_.get());
 
+    build_faults(s);
+}
+
+// Each scenario fault becomes its start (and end) step; fault n is frame.fault n + 1.
+void network_top::build_faults(const scenario& s) {
     std::vector<fault_injector::step> steps;
-    for (const fault_config& f : s.faults) {
-        if (f.what == fault_config::kind::fail_silent) {
-            steps.push_back({f.at, devices_[static_cast<std::size_t>(s.device_index(f.device))].get(), nullptr, false});
-            continue;
-        }
-        for (std::size_t k = 0; k < s.network.links.size(); ++k) {
-            const auto& l = s.network.links[k];
-            if ((l.a == f.a && l.b == f.b) || (l.a == f.b && l.b == f.a)) {
-                steps.push_back({f.at, nullptr, links_[k].get(), true});
-                if (f.until > 0) steps.push_back({f.until, nullptr, links_[k].get(), false});
+    for (std::size_t n = 0; n < s.faults.size(); ++n) {
+        const fault_config& f = s.faults[n];
+        fault_spans_.push_back({f, f.describe(), -1, {}});
+        fault_span& span = fault_spans_.back();
+        tte_device* dev = nullptr;
+        tte::link* lnk = nullptr;
+        std::string target;
+        if (!f.device.empty()) {
+            span.device = s.device_index(f.device);
+            dev = devices_[static_cast<std::size_t>(span.device)].get();
+            target = f.device;
+        } else {
+            for (std::size_t k = 0; k < s.network.links.size(); ++k) {
+                const auto& l = s.network.links[k];
+                if ((l.a == f.a && l.b == f.b) || (l.a == f.b && l.b == f.a)) {
+                    lnk = links_[k].get();
+                    span.ends = link_ends_[k];
+                }
             }
+            target = f.a + "-" + f.b;
+        }
+        const std::string what = span.text;
+        const auto add = [&](ps_t at, bool start, std::function<void()> act) {
+            steps.push_back({at, std::move(act), target, what, start});
+        };
+        switch (f.what) {
+        case fault_config::kind::fail_silent: add(f.at, true, [dev] { dev->fail_silent(); }); break;
+        case fault_config::kind::restart:
+            add(f.at, true, [dev] { dev->fail_silent(); });
+            add(f.until, false, [dev] { dev->power_on(); });
+            break;
+        case fault_config::kind::link_down:
+            add(f.at, true, [lnk] { lnk->set_down(true); });
+            if (f.until > 0) add(f.until, false, [lnk] { lnk->set_down(false); });
+            break;
+        case fault_config::kind::babble: {
+            auto* es = dynamic_cast<end_system*>(dev);
+            const auto id = static_cast<std::uint8_t>(n + 1);
+            const std::uint16_t vl = f.vl;
+            const ps_t interval = f.interval;
+            add(f.at, true, [es, vl, interval, id] { es->start_babble(vl, interval, id); });
+            if (f.until > 0) add(f.until, false, [es] { es->stop_babble(); });
+            break;
+        }
+        case fault_config::kind::sync_fault: {
+            const bool repl = f.replace_membership;
+            const std::uint32_t mem = f.membership;
+            const ps_t off = f.offset;
+            add(f.at, true, [dev, repl, mem, off] { dev->set_pcf_fault(true, repl, mem, off); });
+            if (f.until > 0) add(f.until, false, [dev] { dev->set_pcf_fault(false, false, 0, 0); });
+            break;
+        }
+        case fault_config::kind::drift: {
+            const std::int64_t ppb = f.drift_ppb;
+            add(f.at, true, [dev, ppb] { dev->set_drift_fault(ppb); });
+            break;
+        }
+        case fault_config::kind::corrupt: {
+            const std::uint32_t every = f.every;
+            add(f.at, true, [lnk, every] {
+                lnk->a_to_b.set_corruption(every);
+                lnk->b_to_a.set_corruption(every);
+            });
+            if (f.until > 0) add(f.until, false, [lnk] {
+                lnk->a_to_b.set_corruption(0);
+                lnk->b_to_a.set_corruption(0);
+            });
+            break;
+        }
         }
     }
     if (!steps.empty()) faults_ = std::make_unique<fault_injector>("faults", std::move(steps));
+}
+
+void network_top::on_fault_marker(fault_injector::marker_sink sink) {
+    if (faults_) faults_->set_marker_sink(std::move(sink));
+}
+
+const char* network_top::fault_of(port_id at, const frame& f, drop_reason why, ps_t when) const {
+    if (f.fault > 0 && f.fault <= fault_spans_.size()) return fault_spans_[f.fault - 1].text.c_str();
+    for (const fault_span& sp : fault_spans_) {
+        const fault_config& c = sp.config;
+        if (when < c.at || (c.until > 0 && when > c.until)) continue;
+        const bool on_link = (sp.ends.first.device == at.device && sp.ends.first.port == at.port) ||
+                             (sp.ends.second.device == at.device && sp.ends.second.port == at.port);
+        switch (c.what) {
+        case fault_config::kind::link_down:
+            if (why == drop_reason::link_down && on_link) return sp.text.c_str();
+            break;
+        case fault_config::kind::corrupt:
+            if (why == drop_reason::bad_fcs && on_link) return sp.text.c_str();
+            break;
+        case fault_config::kind::fail_silent:
+        case fault_config::kind::restart:
+            if (why == drop_reason::device_down && sp.device == at.device) return sp.text.c_str();
+            break;
+        default: break;
+        }
+    }
+    return nullptr;
 }
 
 std::vector<tte_device*> network_top::devices() const {
@@ -334,6 +425,8 @@ void network_top::connect_observers() {
     for (std::size_t k = 0; k < links_.size(); ++k) {
         links_[k]->a_to_b.set_observer(target[link_ends_[k].first.device], link_ends_[k].first);
         links_[k]->b_to_a.set_observer(target[link_ends_[k].second.device], link_ends_[k].second);
+        links_[k]->a_to_b.set_receiver(target[link_ends_[k].second.device], link_ends_[k].second);
+        links_[k]->b_to_a.set_receiver(target[link_ends_[k].first.device], link_ends_[k].first);
     }
 }
 

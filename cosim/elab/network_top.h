@@ -10,6 +10,7 @@
 
 #include "cosim/elab/nodes.h"
 #include "cosim/elab/physical_layer.h"
+#include "cosim/elab/sync_monitor.h"
 #include "cosim/scenario/scenario.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/device/tte_device.h"
@@ -45,6 +46,11 @@ class network_top : public sc_core::sc_module {
     node_set& nodes() { return *nodes_; }
     // The physical layer of the scenario's `plant:` (null without one).
     physical_layer* plant() { return plant_.get(); }
+    // Scripted faults: where their start and end markers go (before the simulation starts),
+    // and which fault caused a drop (drops.csv): a frame it made (babbling), a drop for the
+    // fault's reason at its device or link while it lasts; nullptr for none.
+    void on_fault_marker(fault_injector::marker_sink sink);
+    const char* fault_of(port_id at, const frame& f, drop_reason why, ps_t when) const;
 
   private:
     frame_pool pool_;   // declared first: destroyed after every frame holder
@@ -53,7 +59,15 @@ class network_top : public sc_core::sc_module {
     std::unique_ptr<physical_layer> plant_;   // before nodes_: sensors and actuators use it
     std::unique_ptr<node_set> nodes_;   // after devices_: its PEs run on device clocks
     std::vector<std::pair<port_id, port_id>> link_ends_;   // sender port of a_to_b, of b_to_a
-    std::unique_ptr<sc_core::sc_module> faults_;
+    std::unique_ptr<fault_injector> faults_;
+    struct fault_span {
+        fault_config config;
+        std::string text;                     // describe()
+        int device = -1;                      // device faults
+        std::pair<port_id, port_id> ends{};   // link faults: the ports at both ends
+    };
+    std::vector<fault_span> fault_spans_;
+    void build_faults(const scenario& s);
     void connect_observers();
     std::vector<network_observer*> global_observers_;
     std::vector<std::vector<network_observer*>> device_observers_;   // attach(o, device), per device

@@ -43,6 +43,12 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         if (ec) throw std::runtime_error("cannot create output directory '" + options_.out_dir + "': " + ec.message());
         if (options_.reports) {
             drops_ = std::make_unique<traces::drop_log>(options_.out_dir + "/drops.csv", top_->names());
+            if (!s.faults.empty()) {
+                const network_top* top = top_.get();
+                drops_->set_fault_lookup([top](port_id at, const frame& f, drop_reason why, ps_t when) {
+                    return top->fault_of(at, f, why, when);
+                });
+            }
             top_->attach(drops_.get());
         }
         for (const std::string& point : s.traces.pcap) {
@@ -106,6 +112,10 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         const bool file = !options_.out_dir.empty() && s.traces.sync;
         sync_trace_ = std::make_unique<traces::sync_trace>(file ? options_.out_dir + "/sync.csv" : "", top_->names());
         top_->attach(sync_trace_.get());
+        traces::sync_trace* trace = sync_trace_.get();
+        top_->on_fault_marker([trace](ps_t when, const std::string& target, bool start, const std::string& what) {
+            trace->fault_marker(when, target, start, what);
+        });
         // Eight samples per integration cycle: clocks drift apart between corrections, and a
         // single sample at a fixed phase could always fall just after one.
         sync_monitor_ = std::make_unique<sync_monitor>("sync_monitor", top_->devices(), top_->sync().cluster_cycle(),

@@ -48,8 +48,8 @@ void fault_injector::run() {
     const ps_t now = now_ps();
     while (next_ < steps_.size() && steps_[next_].at <= now) {
         const step& s = steps_[next_++];
-        if (s.fail) s.fail->fail_silent();
-        if (s.link) s.link->set_down(s.down);
+        if (sink_) sink_(now, s.target, s.start, s.description);
+        s.act();
     }
     if (next_ < steps_.size()) due_.notify(to_sc(steps_[next_].at - now));
 }

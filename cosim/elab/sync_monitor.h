@@ -3,6 +3,8 @@
 // (simulation time) it reads the local clock of every device whose role is in SYNC or STABLE
 // and reports the largest difference between them (modulo the cluster cycle, which is what
 // their clocks agree on). A harness component: it reads device clocks, models never see it.
+#include <functional>
+#include <string>
 #include <vector>
 
 #include <systemc>
@@ -30,20 +32,26 @@ class sync_monitor : public sc_core::sc_module {
     std::vector<ps_t> readings_;
 };
 
-// Scripted faults at their simulation instants (scenario `faults:`).
+// Scripted faults at their simulation instants (scenario `faults:`): each step acts on a
+// device or link and is announced to the marker sink (the sync trace) as the start or end
+// of its fault.
 class fault_injector : public sc_core::sc_module {
   public:
     SC_HAS_PROCESS(fault_injector);
     struct step {
         ps_t at = 0;
-        tte_device* fail = nullptr;   // fail-silent this device, or
-        tte::link* link = nullptr;    // set this link down / up
-        bool down = false;
+        std::function<void()> act;
+        std::string target;        // device name or "a-b" for a link
+        std::string description;   // the fault (fault_config::describe)
+        bool start = true;         // start or end of the fault
     };
+    using marker_sink = std::function<void(ps_t when, const std::string& target, bool start, const std::string& what)>;
     fault_injector(sc_core::sc_module_name name, std::vector<step> steps);
+    void set_marker_sink(marker_sink s) { sink_ = std::move(s); }
 
   private:
     void run();
+    marker_sink sink_;
     std::vector<step> steps_;   // sorted by time
     std::size_t next_ = 0;
     sc_core::sc_event due_;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -1557,9 +1558,12 @@ void scenario_reader::read_faults(const located& at) {
     for (const located& item : *items) read_fault(item);
 }
 
-// { at: 50 ms, device: sm3, fail: silent } or { at: 20 ms, until: 80 ms, link: [sm1, sw1], down: true }.
+// Device faults: { at, device, fail: silent }, { at, until, device, fail: restart },
+// { at, until?, device: es, babble: { vl, interval } }, { at, until?, device: sm,
+// sync_fault: { membership?, offset? } }, { at, device, drift: 500 ppm }. Link faults:
+// { at, until?, link: [a, b], down: true }, { at, until?, link: [a, b], corrupt: { every: N } }.
 void scenario_reader::read_fault(const located& at) {
-    const map_view m(d_, at, {"at", "until", "device", "fail", "link", "down"},
+    const map_view m(d_, at, {"at", "until", "device", "fail", "link", "down", "babble", "sync_fault", "drift", "corrupt"},
                      "a fault map, e.g. { at: 50 ms, device: sm3, fail: silent } or "
                      "{ at: 20 ms, until: 80 ms, link: [sm1, sw1], down: true }");
     if (!m.valid()) return;
@@ -1599,17 +1603,152 @@ void scenario_reader::read_fault(const located& at) {
                 ok = false;
             }
     };
+    // Exactly one of the keys that say what the fault is.
+    const auto one_of = [&](const std::vector<const char*>& keys) -> std::optional<std::pair<std::string, located>> {
+        std::optional<std::pair<std::string, located>> found;
+        for (const char* key : keys)
+            if (auto v = m.get(key)) {
+                if (found) {
+                    d_.error(v->key_pos, v->path, std::string("one fault per entry: '") + key + "' and '" + found->first +
+                                                      "' given");
+                    ok = false;
+                    return std::nullopt;
+                }
+                found.emplace(key, *v);
+            }
+        if (!found) {
+            std::string list;
+            for (const char* key : keys) list += (list.empty() ? "'" : ", '") + std::string(key) + "'";
+            d_.error(at, "missing what the fault does: one of " + list);
+            ok = false;
+        }
+        return found;
+    };
+    const auto read_until = [&](bool required) {
+        const auto v = required ? m.require("until") : m.get("until");
+        if (!v) {
+            if (required) ok = false;
+            return;
+        }
+        if (auto t = detail::read_time(d_, *v); !t || !before_end(*v, "until", *t)) {
+            ok = false;
+        } else if (at_ok && *t <= f.at) {
+            d_.error(*v, "until " + format_time(*t) + " must be after at " + format_time(f.at));
+            ok = false;
+        } else f.until = *t;
+    };
+    const auto no_until = [&](const char* why) {
+        if (auto v = m.get("until")) {
+            d_.error(v->key_pos, v->path, std::string("'until' does not apply to ") + why);
+            ok = false;
+        }
+    };
     if (device_at) {
-        f.what = fault_config::kind::fail_silent;
-        foreign({"until", "down"}, "link");
-        if (auto n = detail::read_name(d_, *device_at); n && known_device({*n, *device_at}, "")) f.device = *n;
-        else ok = false;
-        if (auto v = m.require("fail")) {
-            if (!detail::read_choice(d_, *v, {"silent"})) ok = false;
+        foreign({"down", "corrupt"}, "link");
+        const device_config* dv = nullptr;
+        if (auto n = detail::read_name(d_, *device_at); n && known_device({*n, *device_at}, "")) {
+            f.device = *n;
+            dv = device(*n);
         } else ok = false;
+        const auto what = one_of({"fail", "babble", "sync_fault", "drift"});
+        if (!what) return;
+        const located& v = what->second;
+        if (what->first == "fail") {
+            const auto c = detail::read_choice(d_, v, {"silent", "restart"});
+            if (!c) ok = false;
+            else if (*c == 0) {
+                f.what = fault_config::kind::fail_silent;
+                no_until("fail: silent (a fail-silent device stays off; fail: restart powers it on again at 'until')");
+            } else {
+                f.what = fault_config::kind::restart;
+                read_until(true);
+            }
+        } else if (what->first == "babble") {
+            f.what = fault_config::kind::babble;
+            read_until(false);
+            if (dv && dv->kind != device_kind::end_system) {
+                d_.error(*device_at, "a babbling idiot is an end system; '" + f.device + "' is a switch");
+                ok = false;
+            }
+            const map_view b(d_, v, {"vl", "interval"}, "a babble map, e.g. { vl: 20, interval: 10 us }");
+            if (!b.valid()) return;
+            if (auto x = b.require("vl")) {
+                if (auto id = detail::read_integer(d_, *x, 0, 0xffff)) {
+                    f.vl = static_cast<std::uint16_t>(*id);
+                    const virtual_link_config* vl = nullptr;
+                    for (const auto& c : s_.network.virtual_links)
+                        if (c.id == f.vl) vl = &c;
+                    if (!vl) {
+                        d_.error(*x, "no virtual link " + std::to_string(f.vl));
+                        ok = false;
+                    } else if (vl->cls != traffic_class::tt && vl->cls != traffic_class::rc) {
+                        d_.error(*x, "virtual link " + std::to_string(f.vl) + " is not TT or RC");
+                        ok = false;
+                    } else if (dv && vl->from != f.device) {
+                        d_.error(*x, "virtual link " + std::to_string(f.vl) + " is sent by '" + vl->from + "', not by '" +
+                                         f.device + "'");
+                        ok = false;
+                    }
+                } else ok = false;
+            } else ok = false;
+            if (auto x = b.require("interval")) {
+                if (auto t = detail::read_positive_time(d_, *x)) f.interval = *t;
+                else ok = false;
+            } else ok = false;
+        } else if (what->first == "sync_fault") {
+            f.what = fault_config::kind::sync_fault;
+            read_until(false);
+            if (dv && dv->sync != sync_role_kind::sm) {
+                d_.error(*device_at, "a sync_fault is a faulty synchronisation master; '" + f.device + "' is no SM");
+                ok = false;
+            }
+            const map_view b(d_, v, {"membership", "offset"}, "a sync_fault map, e.g. { membership: [sm1, sm2], offset: 2 us }");
+            if (!b.valid()) return;
+            if (auto x = b.get("membership")) {
+                f.replace_membership = true;
+                if (x->node.IsSequence()) {
+                    // SM names: their bits (SM bit index = order of the SMs in the device list).
+                    bool all = true;
+                    if (auto names = detail::read_names(d_, *x, &all)) {
+                        for (const auto& [n, where] : *names) {
+                            const device_config* sm = device(n);
+                            if (!known_device({n, where}, "")) ok = false;
+                            else if (sm->sync != sync_role_kind::sm) {
+                                d_.error(where, "'" + n + "' is no SM: membership bits belong to SMs");
+                                ok = false;
+                            } else f.membership |= 1u << sm->sm_bit;
+                        }
+                    }
+                    if (!all) ok = false;
+                } else if (auto bits = detail::read_integer(d_, *x, 0, 0xffffffffu)) {
+                    f.membership = static_cast<std::uint32_t>(*bits);
+                } else ok = false;
+            }
+            if (auto x = b.get("offset")) {
+                if (auto t = detail::read_time(d_, *x, /*allow_negative=*/true)) {
+                    const ps_t ic = s_.network.integration_cycle;
+                    if (*t == 0) {
+                        d_.error(*x, "offset 0 moves no PCF: leave it out");
+                        ok = false;
+                    } else if (ic > 0 && (*t >= ic || -*t >= ic)) {
+                        d_.error(*x, "|offset| " + format_time(*t < 0 ? -*t : *t) +
+                                         " must be shorter than the integration cycle " + format_time(ic));
+                        ok = false;
+                    } else f.offset = *t;
+                } else ok = false;
+            }
+            if (!b.get("membership") && !b.get("offset")) {
+                d_.error(v, "a sync_fault needs 'membership' and/or 'offset'");
+                ok = false;
+            }
+        } else {
+            f.what = fault_config::kind::drift;
+            no_until("drift (the clock keeps the new drift; add another drift fault to change it again)");
+            if (auto p = detail::read_ppm(d_, v, /*allow_negative=*/true)) f.drift_ppb = static_cast<std::int64_t>(std::llround(*p * 1000.0));
+            else ok = false;
+        }
     } else {
-        f.what = fault_config::kind::link_down;
-        foreign({"fail"}, "device");
+        foreign({"fail", "babble", "sync_fault", "drift"}, "device");
         if (auto ends = detail::read_list(d_, *link_at, "a link [a, b]"); !ends) {
             ok = false;
         } else if (ends->size() != 2) {
@@ -1629,20 +1768,29 @@ void scenario_reader::read_fault(const located& at) {
                 f.b = names[1];
             }
         }
-        if (auto v = m.require("down")) {
-            if (auto b = detail::read_bool(d_, *v); b && !*b) {
-                d_.error(*v, "'down: false' is no fault: a link fault takes the link down (from 'at' to 'until')");
+        const auto what = one_of({"down", "corrupt"});
+        if (!what) return;
+        const located& v = what->second;
+        if (what->first == "down") {
+            f.what = fault_config::kind::link_down;
+            if (auto b = detail::read_bool(d_, v); b && !*b) {
+                d_.error(v, "'down: false' is no fault: a link fault takes the link down (from 'at' to 'until')");
                 ok = false;
             } else if (!b) ok = false;
-        } else ok = false;
-        if (auto v = m.get("until")) {
-            if (auto t = detail::read_time(d_, *v); !t || !before_end(*v, "until", *t)) {
-                ok = false;
-            } else if (at_ok && *t <= f.at) {
-                d_.error(*v, "until " + format_time(*t) + " must be after at " + format_time(f.at));
-                ok = false;
-            } else f.until = *t;
+        } else {
+            f.what = fault_config::kind::corrupt;
+            const map_view c(d_, v, {"every"}, "a corrupt map, e.g. { every: 10 }");
+            if (!c.valid()) return;
+            if (auto x = c.require("every")) {
+                if (auto n = detail::read_integer(d_, *x, 1, 0xffffffffu)) f.every = static_cast<std::uint32_t>(*n);
+                else ok = false;
+            } else ok = false;
         }
+        read_until(false);
+    }
+    if (ok && s_.faults.size() >= 254) {
+        d_.error(at, "at most 254 faults per scenario");
+        ok = false;
     }
     if (ok) s_.faults.push_back(std::move(f));
 }

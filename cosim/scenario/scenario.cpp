@@ -1,5 +1,9 @@
 #include "cosim/scenario/scenario.h"
 
+#include <cstdio>
+
+#include "cosim/scenario/units.h"
+
 namespace tte::cosim {
 
 const device_config* scenario::find_device(const std::string& n) const {
@@ -11,6 +15,29 @@ int scenario::device_index(const std::string& n) const {
     for (std::size_t i = 0; i < network.devices.size(); ++i)
         if (network.devices[i].name == n) return static_cast<int>(i);
     return -1;
+}
+
+std::string fault_config::describe() const {
+    const std::string link = a + "-" + b;
+    switch (what) {
+    case kind::fail_silent: return device + " fail-silent";
+    case kind::restart: return device + " restart";
+    case kind::link_down: return "link " + link + " down";
+    case kind::babble: return device + " babbles VL " + std::to_string(vl) + " every " + format_time(interval);
+    case kind::sync_fault: {
+        std::string d = device + " faulty SM";
+        if (replace_membership) {
+            char hex[16];
+            std::snprintf(hex, sizeof hex, "0x%x", membership);
+            d += std::string(" membership ") + hex;
+        }
+        if (offset != 0) d += std::string(" PCFs ") + (offset > 0 ? "late " : "early ") + format_time(offset > 0 ? offset : -offset);
+        return d;
+    }
+    case kind::drift: return device + " drift " + format_ppm(static_cast<double>(drift_ppb) / 1000.0);
+    case kind::corrupt: return "link " + link + " corrupts 1 frame in " + std::to_string(every);
+    }
+    return "fault";
 }
 
 } // namespace tte::cosim

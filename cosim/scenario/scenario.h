@@ -72,15 +72,33 @@ struct sync_config {
     source_pos pos;
 };
 
-// faults[]: scripted faults (issue "Robustness" extends the list).
+// faults[]: scripted faults (issue "Robustness"), each at a simulation instant `at`:
+//  fail_silent  { at, device, fail: silent }            the device stops for good
+//  restart      { at, until, device, fail: restart }     off at `at`, powered on at `until`
+//  link_down    { at, until?, link: [a, b], down: true } the link is cut (until: back)
+//  babble       { at, until?, device: es, babble: { vl, interval } }  a babbling idiot
+//  sync_fault   { at, until?, device: sm, sync_fault: { membership?, offset? } }  a faulty SM
+//  drift        { at, device, drift: 500 ppm }          the oscillator runs at that drift
+//  corrupt      { at, until?, link: [a, b], corrupt: { every: N } }   every N-th frame in
+//               each direction arrives with a bad FCS
+// until = 0: to the end of the run.
 struct fault_config {
-    enum class kind { fail_silent, link_down };
+    enum class kind { fail_silent, link_down, restart, babble, sync_fault, drift, corrupt };
     kind what = kind::fail_silent;
     ps_t at = 0;
-    ps_t until = 0;                       // link_down: link back up (0 = never)
-    std::string device;                   // fail_silent
-    std::string a, b;                     // link_down: the link's ends
+    ps_t until = 0;
+    std::string device;                   // device faults
+    std::string a, b;                     // link faults: the link's ends
+    std::uint16_t vl = 0;                 // babble: the VL (TT or RC, sent by `device`)
+    ps_t interval = 0;                    // babble: time between frames
+    bool replace_membership = false;      // sync_fault: PCFs carry `membership`
+    std::uint32_t membership = 0;
+    ps_t offset = 0;                      // sync_fault: IN PCFs late (> 0) / early (< 0)
+    std::int64_t drift_ppb = 0;           // drift
+    std::uint32_t every = 0;              // corrupt
     source_pos pos;
+    // One line naming the fault, e.g. "babble sw1 VL 20 every 10 us" (traces, drops.csv).
+    std::string describe() const;
 };
 
 struct link_config {

@@ -33,7 +33,7 @@ TEST(interrupt, sigint_stops_cleanly_with_complete_outputs) {
     }
     // About 1.5 s of wall time simulate a few seconds: thousands of plant steps recorded.
     EXPECT_GT(split(read_file(dir + "/signals.csv"), '\n').size(), 1000u);
-    EXPECT_EQ(split(read_file(dir + "/drops.csv"), '\n').at(0), "time_ps,device,port,event,class,vl,seq,reason");
+    EXPECT_EQ(split(read_file(dir + "/drops.csv"), '\n').at(0), "time_ps,device,port,event,class,vl,seq,reason,fault");
     EXPECT_NE(read_file(dir + "/plant.json").find("\"interrupted\": true"), std::string::npos);
     EXPECT_NE(read_file(dir + "/timing.svg").find("</svg>"), std::string::npos);
     // The capture is a complete pcap: our reader and tshark read it to the end.

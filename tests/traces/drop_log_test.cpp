@@ -28,9 +28,33 @@ TEST(drop_log, writes_one_row_per_drop_and_abort_with_reason_and_port) {
     std::stringstream s;
     s << in.rdbuf();
     const auto& sw = names.devices[test::sw0];
-    EXPECT_EQ(s.str(), "time_ps,device,port,event,class,vl,seq,reason\n"
-                       "1234567," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,queue_full\n"
-                       "2000000," + sw.name + "," + sw.ports[0].peer + ",abort,BE,3,42,\n");
+    EXPECT_EQ(s.str(), "time_ps,device,port,event,class,vl,seq,reason,fault\n"
+                       "1234567," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,queue_full,\n"
+                       "2000000," + sw.name + "," + sw.ports[0].peer + ",abort,BE,3,42,,\n");
+}
+
+TEST(drop_log, the_fault_column_names_what_the_lookup_says_and_stays_empty_otherwise) {
+    const network_names names = test::test_network();
+    frame_pool pool;
+    const std::string path = test::scratch_dir("drop_log_fault") + "/drops.csv";
+    {
+        traces::drop_log log(path, names);
+        // The lookup blames link faults only, and sees every drop's port, frame and time.
+        log.set_fault_lookup([](port_id at, const frame& f, drop_reason why, ps_t when) -> const char* {
+            return why == drop_reason::link_down && at.port == 1 && f.seq == 42 && when == 5 ? "link x-y down" : nullptr;
+        });
+        auto f = test::be_frame(pool, 3, 64, 42);
+        log.on_drop({test::sw0, 1}, *f, drop_reason::link_down, 5);
+        log.on_drop({test::sw0, 1}, *f, drop_reason::queue_full, 6);
+        log.close();
+    }
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    const auto& sw = names.devices[test::sw0];
+    EXPECT_EQ(s.str(), "time_ps,device,port,event,class,vl,seq,reason,fault\n"
+                       "5," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,link_down,link x-y down\n"
+                       "6," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,queue_full,\n");
 }
 
 TEST(drop_log, unwritable_path_names_the_file) {

@@ -395,6 +395,27 @@ TEST(pcap_capture_tshark, ethernet_dissector_finds_a_good_fcs) {
 namespace tte {
 namespace {
 
+// A corrupted reception (fault): recorded like a reception, with every FCS bit inverted, so
+// that the FCS no longer matches the bytes (Wireshark flags it); a snap length that cuts the
+// FCS off leaves the captured bytes as they are.
+TEST(pcap_capture, a_corrupted_reception_carries_the_inverted_fcs) {
+    frame_pool pool;
+    const std::string path = scratch_file("corrupt", "sw0.pcap");
+    auto f = test::be_frame(pool, 3, 100, 7);
+    {
+        pcap_capture cap(path, names, sw0, std::nullopt, horizon);
+        cap.on_corrupt({sw0, 0}, *f, 1'000'000, 1'000'000 + wire(*f));
+        cap.close();
+    }
+    std::vector<std::uint8_t> want = bytes_of(*f);
+    ASSERT_EQ(want.size(), 100u);
+    for (std::size_t i = 96; i < 100; ++i) want[i] = static_cast<std::uint8_t>(~want[i]);
+    expect_file(path, {{1'000'000, want}});
+    const std::uint32_t good = crc32_ieee(want.data(), 96);
+    const std::uint32_t written = want[96] | want[97] << 8 | want[98] << 16 | static_cast<std::uint32_t>(want[99]) << 24;
+    EXPECT_EQ(written, ~good) << "the recorded FCS is the complement of the right one";
+}
+
 TEST(pcap_capture, snaplen_keeps_the_first_bytes_and_the_original_length) {
     frame_pool pool;
     const std::string path = scratch_file("snaplen", "sw0.pcap");

@@ -54,6 +54,7 @@ const char* to_string(drop_reason r) {
     case drop_reason::not_synchronised: return "not_synchronised";
     case drop_reason::device_down: return "device_down";
     case drop_reason::link_down: return "link_down";
+    case drop_reason::bad_fcs: return "bad_fcs";
     case drop_reason::count: break;
     }
     return "?";

@@ -54,6 +54,7 @@ struct frame {
     ps_t source_tx = -1;                    // first bit leaving the source end system
     std::uint16_t source_device = 0;
     ps_t residence_start = 0;               // PCF: local time it entered the device holding it
+    std::uint8_t fault = 0;                 // a scripted fault made this frame (babbling): its number + 1
 
     // Copies every field but the pool bookkeeping (a relayed PCF is a new frame).
     void assign_fields(const frame& o) {

@@ -23,6 +23,7 @@ enum class drop_reason : std::uint8_t {
     not_synchronised,   // TT frame not dispatched: the end system is not in a TT dispatch state
     device_down,        // the device is powered off or failed silent
     link_down,          // the link was cut while the frame was on it or being sent
+    bad_fcs,            // the frame arrived corrupted (FCS check failed) and the receiver discarded it
     count
 };
 const char* to_string(drop_reason r);
@@ -43,6 +44,8 @@ class network_observer {
     // Last bit arrived at port `at`; the first bit arrived at first_bit.
     virtual void on_receive(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) {}
     virtual void on_drop(port_id at, const frame& f, drop_reason why, ps_t when) {}
+    // Last bit of a corrupted frame (bad FCS) arrived at port `at`; on_drop(bad_fcs) follows.
+    virtual void on_corrupt(port_id at, const frame& f, ps_t first_bit, ps_t last_bit) {}
     // Frame handed to the host of end system `device` (after any receive window).
     virtual void on_deliver(std::uint16_t device, const frame& f, ps_t when) {}
     // Synchronisation: a role changed state; a device stepped its local clock by `delta`.
@@ -59,6 +62,7 @@ class observer_hub final : public network_observer {
     void on_abort(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_abort(at, f, a, b); }
     void on_receive(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_receive(at, f, a, b); }
     void on_drop(port_id at, const frame& f, drop_reason r, ps_t t) override { for (auto* o : list_) o->on_drop(at, f, r, t); }
+    void on_corrupt(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_corrupt(at, f, a, b); }
     void on_deliver(std::uint16_t d, const frame& f, ps_t t) override { for (auto* o : list_) o->on_deliver(d, f, t); }
     void on_sync_state(std::uint16_t d, sync_state a, sync_state b, const char* why, ps_t t) override {
         for (auto* o : list_) o->on_sync_state(d, a, b, why, t);

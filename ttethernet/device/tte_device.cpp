@@ -34,6 +34,8 @@ void tte_device::set_sync(const sync_params& p, const pcf_config& pcf, role_fact
     sync_ = p;
     pcf_ = pcf;
     role_ = make_role(sync_, *this, sm_bit);
+    make_role_ = make_role;
+    sm_bit_ = sm_bit;
 }
 
 void tte_device::set_drift_walk(const drift_walk& w, std::uint64_t seed) {
@@ -66,6 +68,10 @@ void tte_device::start_of_simulation() {
 void tte_device::power_on() {
     if (powered_) return;
     powered_ = true;
+    // A restart: the role of the life that ended keeps its state; the new life's role starts
+    // from INIT like at the first power-on (its old timers are void with the old epoch).
+    if (lived_ && make_role_) role_ = make_role_(sync_, *this, sm_bit_);
+    lived_ = true;
     for (auto& p : ports_) p->restart();
     if (walk_.every > 0) at_local(clock_.local_now() + walk_.every, {drift_step, 0, {}, 0});
     on_powered_on();
@@ -77,6 +83,17 @@ void tte_device::fail_silent() {
     powered_ = false;
     ++epoch_;   // every pending action belongs to the life that just ended
     for (auto& p : ports_) p->shutdown();
+}
+
+void tte_device::set_drift_fault(std::int64_t ppb) {
+    walk_.every = 0;   // a pending walk step finds the walk stopped
+    clock_.set_drift(now_ps(), ppb);
+    arm_actions();
+    clock_changed();
+}
+
+void tte_device::set_pcf_fault(bool active, bool replace_membership, std::uint32_t membership, ps_t offset) {
+    pcf_fault_ = {active, replace_membership, membership, offset};
 }
 
 // --- local-time actions ------------------------------------------------------------------
@@ -129,7 +146,12 @@ void tte_device::on_base_action(ps_t local_time, action& a) {
     case pcf_permanent:
         if (role_) role_->on_permanent({a.frame->pcf, local_time, static_cast<std::uint16_t>(a.index)});
         break;
+    case pcf_shifted:
+        // A late or early IN of a faulty SM; void once the fault is over (the role sends on time again).
+        if (pcf_fault_.active) send_pcf(a.frame->pcf);
+        break;
     case drift_step: {
+        if (walk_.every == 0) break;   // stopped by a drift fault
         const std::int64_t step = walk_rng_->uniform(-walk_.step_ppb, walk_.step_ppb);
         const std::int64_t drift = std::clamp(clock_.drift_ppb() + step, -walk_.max_ppb, walk_.max_ppb);
         clock_.set_drift(now_ps(), drift);
@@ -182,7 +204,24 @@ void tte_device::set_timer(std::uint32_t id, ps_t at) {
 
 void tte_device::cancel_timer(std::uint32_t id) { ++timer_generation_[id]; }
 
-void tte_device::dispatch_pcf(const pcf_fields& fields) {
+void tte_device::dispatch_pcf(const pcf_fields& given) {
+    if (!pcf_fault_.active) return send_pcf(given);
+    pcf_fields fields = given;
+    if (pcf_fault_.replace_membership) fields.membership_new = pcf_fault_.membership;
+    if (pcf_fault_.offset == 0 || fields.type != static_cast<std::uint8_t>(pcf_type::integration)) return send_pcf(fields);
+    ps_t shift = pcf_fault_.offset;
+    if (shift < 0) {
+        // Early: this round's IN is withheld; the next round's goes out |offset| before its time.
+        shift += sync_.int_cycle_duration;
+        const std::uint32_t cycles = std::max<std::uint32_t>(sync_.max_integration_cycles, 1);
+        fields.integration_cycle = (fields.integration_cycle + 1) % cycles;
+    }
+    frame_ref holder = new_frame();
+    holder->pcf = fields;
+    at_local(clock_.local_now() + shift, {pcf_shifted, 0, std::move(holder), 0});
+}
+
+void tte_device::send_pcf(const pcf_fields& fields) {
     const ps_t local = clock_.local_now();
     for (std::uint16_t p = 0; p < ports_.size(); ++p) {
         frame_ref f = new_frame();

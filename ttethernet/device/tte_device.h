@@ -71,9 +71,17 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void add_clock_listener(std::function<void()> f) { clock_listeners_.push_back(std::move(f)); }
 
     // --- faults and power (called at their simulation instants) ---
+    // A power-on after a failure (a restart) starts the role again from its power-on state.
     void power_on();
     void fail_silent();
     bool powered() const { return powered_; }
+    // Clock fault: the oscillator runs at `ppb` from now on (a drift walk stops).
+    void set_drift_fault(std::int64_t ppb);
+    // Faulty SM (scenario sync_fault): while active, every PCF this device sends carries
+    // `membership` instead of its own (when replace_membership), and IN PCFs leave `offset`
+    // late (> 0) or early (< 0: the IN of the next round goes out |offset| before its
+    // dispatch instant and the on-time one is withheld). |offset| < int_cycle_duration.
+    void set_pcf_fault(bool active, bool replace_membership, std::uint32_t membership, ps_t offset);
 
     std::uint16_t index() const { return index_; }
     const local_clock& clock() const { return clock_; }
@@ -115,7 +123,8 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     network_observer* observer_ = nullptr;
 
   private:
-    enum base_kind : std::uint32_t { sync_timer = first_base_kind, pcf_permanent, drift_step };
+    enum base_kind : std::uint32_t { sync_timer = first_base_kind, pcf_permanent, drift_step, pcf_shifted };
+    void send_pcf(const pcf_fields& f);
     struct entry {
         ps_t local = 0;
         std::uint64_t seq = 0;
@@ -156,7 +165,15 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t activations_ = 0;
 
     bool powered_ = false;
+    bool lived_ = false;   // powered on before: the next power-on is a restart
     ps_t power_on_at_ = 0;
+    role_factory make_role_ = nullptr;
+    std::uint32_t sm_bit_ = 0;
+    struct pcf_fault {
+        bool active = false, replace_membership = false;
+        std::uint32_t membership = 0;
+        ps_t offset = 0;
+    } pcf_fault_;
     sc_core::sc_event power_event_;
     std::unique_ptr<sync_role> role_;
     sync_params sync_;

@@ -124,8 +124,36 @@ void end_system::queue_be(std::uint32_t index, frame_ref f) {
     if (!port(fl.port).enqueue_be(f)) drop(fl.port, *f, drop_reason::queue_full);
 }
 
+bool end_system::start_babble(std::uint16_t vl, ps_t interval, std::uint8_t fault) {
+    babble_state b;
+    bool found = false;
+    for (const es_tt_send& t : params_.tt_send)
+        if (t.id == vl) b.cls = traffic_class::tt, b.port = t.port, b.size = t.size, found = true;
+    for (const es_rc_send& r : params_.rc_send)
+        if (r.id == vl) b.cls = traffic_class::rc, b.port = r.port, b.size = r.size, found = true;
+    if (!found || interval <= 0) return false;
+    b.vl = vl;
+    b.interval = interval;
+    b.fault = fault;
+    b.seq = babble_.seq;
+    b.epoch = babble_.epoch + 1;
+    babble_ = b;
+    at_local(clock_.local_now(), {babble_send, 0, {}, babble_.epoch});
+    return true;
+}
+
+void end_system::stop_babble() { ++babble_.epoch; }
+
 void end_system::on_action(ps_t local_time, action& a) {
     switch (a.kind) {
+    case babble_send: {
+        if (a.arg != babble_.epoch) break;
+        frame_ref f = make_frame(babble_.cls, babble_.vl, babble_.seq++, babble_.size);
+        f->fault = babble_.fault;
+        port(babble_.port).send_tt(std::move(f));
+        at_local(local_time + babble_.interval, {babble_send, 0, {}, babble_.epoch});
+        break;
+    }
     case tt_dispatch: {
         if (a.arg != tt_epoch_) break;   // a plan that was stopped or replaced
         const es_tt_send& vl = params_.tt_send[a.index];

@@ -87,8 +87,17 @@ class end_system : public tte_device {
     // The node's application (null: none). Set before the simulation starts.
     void set_host(host_if* h) { host_ = h; }
 
+    // Babbling-idiot fault: from now on, frames of TT or RC VL `vl` (one this end system
+    // sends) go out every `interval` of local time, straight to the port as a faulty
+    // controller would send them: no shaping, no schedule (the VL's own traffic goes on as
+    // configured). Each carries frame.fault = `fault`, sequence numbers from babble_seq_base.
+    // Returns false if the end system sends no such VL.
+    bool start_babble(std::uint16_t vl, ps_t interval, std::uint8_t fault);
+    void stop_babble();
+    static constexpr std::uint32_t babble_seq_base = 0x80000000u;
+
   private:
-    enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce, tt_handover, rc_handover, be_handover };
+    enum kind : std::uint32_t { tt_dispatch, rc_produce, be_produce, tt_handover, rc_handover, be_handover, babble_send };
     void on_powered_on() override;
     void on_sync_state(sync_state from, sync_state to) override;
     void on_action(ps_t local_time, action& a) override;
@@ -116,6 +125,15 @@ class end_system : public tte_device {
     std::vector<tt_acceptance> tt_rx_;
     std::vector<es_rc_receive> rc_rx_cfg_;   // sorted by CT-ID, parallel to rc_rx_
     std::vector<rc_policer> rc_rx_;
+    struct babble_state {
+        traffic_class cls = traffic_class::tt;
+        std::uint16_t vl = 0, port = 0;
+        std::uint32_t size = 0;
+        ps_t interval = 0;
+        std::uint8_t fault = 0;
+        std::uint32_t seq = babble_seq_base;
+        std::int64_t epoch = 0;   // babble actions of an earlier fault are void
+    } babble_;
 };
 
 } // namespace tte

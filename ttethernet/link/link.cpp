@@ -45,6 +45,14 @@ void link_half::deliver() {
     const ps_t now = now_ps();
     while (!flight_.empty() && flight_.front().last_bit_arrival <= now) {
         in_flight f = flight_.pop_front();
+        if (corrupt_every_ != 0 && ++corrupt_count_ == corrupt_every_) {
+            corrupt_count_ = 0;
+            if (rx_observer_) {
+                rx_observer_->on_corrupt(receiver_, *f.txn.frame, now - frame_wire_time(f.txn.frame->size, params_.rate_bps), now);
+                rx_observer_->on_drop(receiver_, *f.txn.frame, drop_reason::bad_fcs, now);
+            }
+            continue;
+        }
         sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
         out->b_transport(f.txn, zero);
     }

@@ -35,6 +35,18 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     // is down; each is reported as a drop with reason link_down.
     void set_down(bool down);
     bool down() const { return down_; }
+    // The receiving end, for faults seen there (corruption).
+    void set_receiver(network_observer* o, port_id receiver) {
+        rx_observer_ = o;
+        receiver_ = receiver;
+    }
+    // Corruption fault: from now on every `every`-th frame that arrives has a bad FCS; the
+    // receiver discards it (reported at the receiving port: on_corrupt, drop bad_fcs).
+    // 0 ends the fault.
+    void set_corruption(std::uint32_t every) {
+        corrupt_every_ = every;
+        corrupt_count_ = 0;
+    }
 
   private:
     struct in_flight {
@@ -48,7 +60,10 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     link_params params_;
     network_observer* observer_ = nullptr;
     port_id sender_;
+    network_observer* rx_observer_ = nullptr;
+    port_id receiver_;
     bool down_ = false;
+    std::uint32_t corrupt_every_ = 0, corrupt_count_ = 0;
     ring<in_flight> flight_;
     sc_core::sc_event head_arrives_;
     std::uint64_t activations_ = 0;

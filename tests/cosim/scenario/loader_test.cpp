@@ -1157,6 +1157,100 @@ TEST(Errors, FaultsAreCheckedAgainstTheNetworkAndTheDuration) {
     EXPECT_EQ(f[1].until, 0);   // never back up
 }
 
+// The fault kinds of issue "Robustness": each read into fault_config, each misuse reported
+// at its key or value.
+const std::string fault_base = R"(name: t
+duration: 1 s
+network:
+  integration_cycle: 1 ms
+  precision: 1 us
+  sync: {}
+  devices:
+    - { name: a, kind: end_system, sync: SM }
+    - { name: b, kind: end_system, sync: SM }
+    - { name: c, kind: end_system }
+    - { name: sw, kind: switch, sync: CM }
+  links:
+    - { ends: [a, sw], length: 1 m }
+    - { ends: [b, sw], length: 1 m }
+    - { ends: [c, sw], length: 1 m }
+  virtual_links:
+    - { id: 10, class: TT, from: a, to: b, size: 64 B, period: 1 ms }
+    - { id: 20, class: RC, from: a, to: b, size: 64 B, bag: 1 ms }
+)";
+
+TEST(Faults, EveryKindIsReadWithItsValues) {
+    const auto r = load(fault_base + R"(faults:
+  - { at: 10 ms, until: 20 ms, device: b, fail: restart }
+  - { at: 10 ms, until: 30 ms, device: a, babble: { vl: 20, interval: 10 us } }
+  - { at: 10 ms, device: a, babble: { vl: 10, interval: 7 us } }
+  - { at: 5 ms, until: 6 ms, device: b, sync_fault: { membership: [a, b], offset: -2.5 us } }
+  - { at: 5 ms, device: a, sync_fault: { membership: 0x4 } }
+  - { at: 40 ms, device: c, drift: -500 ppm }
+  - { at: 1 ms, until: 2 ms, link: [sw, c], corrupt: { every: 3 } }
+)");
+    ASSERT_TRUE(r.ok()) << all_errors(r);
+    const auto& f = r.value->faults;
+    ASSERT_EQ(f.size(), 7u);
+    using K = fault_config::kind;
+    EXPECT_EQ(f[0].what, K::restart);
+    EXPECT_EQ(f[0].until, 20 * ps_per_ms);
+    EXPECT_EQ(f[1].what, K::babble);
+    EXPECT_EQ(f[1].vl, 20);
+    EXPECT_EQ(f[1].interval, 10 * ps_per_us);
+    EXPECT_EQ(f[2].until, 0);   // babbles to the end
+    EXPECT_EQ(f[3].what, K::sync_fault);
+    EXPECT_TRUE(f[3].replace_membership);
+    EXPECT_EQ(f[3].membership, 0x3u);   // a is SM bit 0, b bit 1
+    EXPECT_EQ(f[3].offset, -2'500'000);
+    EXPECT_EQ(f[4].membership, 0x4u);
+    EXPECT_EQ(f[4].offset, 0);
+    EXPECT_EQ(f[5].what, K::drift);
+    EXPECT_EQ(f[5].drift_ppb, -500'000);
+    EXPECT_EQ(f[6].what, K::corrupt);
+    EXPECT_EQ(f[6].every, 3u);
+    EXPECT_EQ(f[6].a, "sw");
+    EXPECT_EQ(f[6].describe(), "link sw-c corrupts 1 frame in 3");
+    EXPECT_EQ(f[1].describe(), "a babbles VL 20 every 10 us");
+    EXPECT_EQ(f[3].describe(), "b faulty SM membership 0x3 PCFs early 2.5 us");
+}
+
+TEST(Faults, MisusesAreReportedAtTheirKeyOrValue) {
+    const std::string y = fault_base + R"(faults:
+  - { at: 10 ms, device: sw, babble: { vl: 20, interval: 10 us } }
+  - { at: 10 ms, device: b, babble: { vl: 20, interval: 10 us } }
+  - { at: 10 ms, device: a, babble: { vl: 99, interval: 0 us } }
+  - { at: 10 ms, device: a, fail: restart }
+  - { at: 10 ms, device: c, sync_fault: { offset: 1 us } }
+  - { at: 10 ms, device: a, sync_fault: { offset: 1 ms } }
+  - { at: 10 ms, device: a, sync_fault: { membership: [c] } }
+  - { at: 10 ms, device: a, drift: 500 }
+  - { at: 10 ms, until: 20 ms, device: a, drift: 5 ppm }
+  - { at: 10 ms, link: [a, sw], corrupt: { every: 0 } }
+  - { at: 10 ms, device: a, fail: silent, drift: 5 ppm }
+  - { at: 10 ms, link: [a, sw], babble: { vl: 20, interval: 1 us }, down: true }
+  - { at: 10 ms, device: a, sync_fault: {} }
+)";
+    const auto r = load(y);
+    EXPECT_ERROR(r, loc(y, 20, "sw") + ": faults[0].device: a babbling idiot is an end system; 'sw' is a switch");
+    EXPECT_ERROR(r, loc(y, 20, "20") + ": faults[0].babble.vl: virtual link 20 is sent by 'a', not by 'sw'");
+    EXPECT_ERROR(r, loc(y, 21, "20") + ": faults[1].babble.vl: virtual link 20 is sent by 'a', not by 'b'");
+    EXPECT_ERROR(r, loc(y, 22, "99") + ": faults[2].babble.vl: no virtual link 99");
+    EXPECT_ERROR(r, loc(y, 22, "0 us") + ": faults[2].babble.interval:");
+    EXPECT_ERROR(r, loc(y, 23, "{ at") + ": faults[3].until: missing required key 'until'");
+    EXPECT_ERROR(r, loc(y, 24, "c,") + ": faults[4].device: a sync_fault is a faulty synchronisation master; 'c' is no SM");
+    EXPECT_ERROR(r, loc(y, 25, "1 ms }") + ": faults[5].sync_fault.offset: |offset| 1 ms must be shorter than the integration cycle 1 ms");
+    EXPECT_ERROR(r, loc(y, 26, "c]") + ": faults[6].sync_fault.membership[0]: 'c' is no SM");
+    EXPECT_ERROR(r, loc(y, 27, "500") + ": faults[7].drift: missing unit");
+    EXPECT_ERROR(r, loc(y, 28, "until") + ": faults[8].until: 'until' does not apply to drift");
+    EXPECT_ERROR(r, loc(y, 29, "0 }") + ": faults[9].corrupt.every: must be in 1..");
+    EXPECT_ERROR(r, loc(y, 30, "drift") + ": faults[10].drift: one fault per entry: 'drift' and 'fail' given");
+    EXPECT_ERROR(r, loc(y, 31, "babble") + ": faults[11].babble: 'babble' applies to device faults only");
+    EXPECT_ERROR(r, loc(y, 32, "{}") + ": faults[12].sync_fault: a sync_fault needs 'membership' and/or 'offset'");
+    EXPECT_EQ(r.errors.size(), 15u) << all_errors(r);
+    EXPECT_FALSE(r.ok());
+}
+
 TEST(Errors, ManyErrorsInOneFileAreAllReported) {
     const std::string y = R"(name: many
 duration: 0 s

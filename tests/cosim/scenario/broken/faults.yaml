@@ -2,8 +2,8 @@
 # out of order, a fault that is both or neither kind, keys of the other kind, bad values.
 # Each "expect" line is the start of one diagnostic (after "<file>:"); there are no others.
 # expect: 30:26: faults[0].device: unknown device 'ghost'
-# expect: 31:35: faults[1].fail: unknown value 'loud' (expected silent)
-# expect: 32:43: faults[2].until: 'until' applies to link faults only
+# expect: 31:35: faults[1].fail: unknown value 'loud' (expected silent | restart)
+# expect: 32:43: faults[2].until: 'until' does not apply to fail: silent
 # expect: 33:11: faults[3].at: at 100 ms must be before the end of the simulation (duration 100 ms)
 # expect: 34:28: faults[4].link[1]: unknown device 'nowhere'
 # expect: 35:24: faults[5].link: no link between 'a' and 'b'
