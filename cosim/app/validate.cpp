@@ -517,10 +517,13 @@ int cmd_validate(const std::vector<std::string>& args, const char* argv0) {
         std::cout << "Usage: ttesim validate [SUITE...] [options]\n\n"
                      "Runs validation suites (folders of validation/ with a README.md and a suite.yaml; all of\n"
                      "them when none is named). Each case simulates a scenario as a child 'ttesim run' and\n"
-                     "compares one statistic with its expected value: prints a table per suite (case,\n"
-                     "expected, simulated, error, tolerance, PASS/FAIL) and writes report.md under --out.\n"
+                     "compares one figure (a latency statistic, a pcap delay, a count of drops.csv rows, a\n"
+                     "sync.csv figure) with its expected value: prints a table per suite (case, expected,\n"
+                     "simulated, error, tolerance, PASS/FAIL; the faults suite as a matrix of fault,\n"
+                     "expected, observed, PASS/FAIL) and writes report.md under --out.\n"
                      "Exit code 0 all cases pass, 1 a case fails, 2 unknown suite or bad suite file.\n\n"
-                  << opts << "\nExample: ttesim validate analytical reference --out out/validate\n";
+                  << opts << "\nSuites: analytical, reference, faults (fault-injection matrix), measured (live).\n"
+                     "Example: ttesim validate analytical reference faults --out out/validate\n";
         return exit_ok;
     }
     const std::string root = find_suites_dir(vm["suites"].as<std::string>(), argv0);
