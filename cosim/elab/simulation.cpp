@@ -112,15 +112,20 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         const bool file = !options_.out_dir.empty() && s.traces.sync;
         sync_trace_ = std::make_unique<traces::sync_trace>(file ? options_.out_dir + "/sync.csv" : "", top_->names());
         top_->attach(sync_trace_.get());
-        traces::sync_trace* trace = sync_trace_.get();
-        top_->on_fault_marker([trace](ps_t when, const std::string& target, bool start, const std::string& what) {
-            trace->fault_marker(when, target, start, what);
-        });
         // Eight samples per integration cycle: clocks drift apart between corrections, and a
         // single sample at a fixed phase could always fall just after one.
         sync_monitor_ = std::make_unique<sync_monitor>("sync_monitor", top_->devices(), top_->sync().cluster_cycle(),
                                                        std::max<ps_t>(top_->sync().int_cycle_duration / 8, 1),
                                                        *sync_trace_);
+    } else if (!s.faults.empty() && options_.reports && !options_.out_dir.empty() && s.traces.sync) {
+        // Without synchronisation sync.csv holds only the faults' start and end markers.
+        sync_trace_ = std::make_unique<traces::sync_trace>(options_.out_dir + "/sync.csv", top_->names());
+    }
+    if (sync_trace_) {
+        traces::sync_trace* trace = sync_trace_.get();
+        top_->on_fault_marker([trace](ps_t when, const std::string& target, bool start, const std::string& what) {
+            trace->fault_marker(when, target, start, what);
+        });
     }
 }
 

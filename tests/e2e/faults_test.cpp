@@ -49,6 +49,11 @@ TEST(faults_e2e, a_corrupted_frame_is_flagged_by_tshark_and_named_in_drops_csv) 
             ++named;
         }
     EXPECT_EQ(named, 25);
+    // No synchronisation here: sync.csv holds just the fault's two markers.
+    EXPECT_EQ(read_file(dir + "/sync.csv"),
+              "time_ps,device,event,from,to,value_ps,reason\n"
+              "20500000000,sw1-es3,fault,,start,0,\"link sw1-es3 corrupts 1 frame in 4\"\n"
+              "60500000000,sw1-es3,fault,,end,0,\"link sw1-es3 corrupts 1 frame in 4\"\n");
     if (!have_tshark()) GTEST_SKIP() << "tshark not installed";
     std::string bad, good;
     ASSERT_EQ(run_command("tshark -r '" + dir + "/es3.pcap' -o eth.fcs:Always -o eth.check_fcs:TRUE -Y 'eth.fcs.status == 0'"
