@@ -1692,8 +1692,22 @@ void scenario_reader::read_fault(const located& at) {
                 } else ok = false;
             } else ok = false;
             if (auto x = b.require("interval")) {
-                if (auto t = detail::read_positive_time(d_, *x)) f.interval = *t;
-                else ok = false;
+                if (auto t = detail::read_positive_time(d_, *x)) {
+                    f.interval = *t;
+                    // A port cannot send faster than one frame slot (frame + IFG) per frame.
+                    for (const auto& c : s_.network.virtual_links)
+                        if (c.id == f.vl && c.from == f.device && !c.routes.empty() && c.routes[0].size() > 1)
+                            if (const link_config* l = link_between(c.from, c.routes[0][1])) {
+                                const ps_t slot = frame_slot_time(c.size, l->rate_bps);
+                                if (*t < slot) {
+                                    d_.error(*x, "interval " + format_time(*t) + " is shorter than one " +
+                                                     std::to_string(c.size) + " B frame slot on the link to '" +
+                                                     c.routes[0][1] + "' (" + format_time(slot) +
+                                                     " with the IFG): no port sends that fast");
+                                    ok = false;
+                                }
+                            }
+                } else ok = false;
             } else ok = false;
         } else if (what->first == "sync_fault") {
             f.what = fault_config::kind::sync_fault;

@@ -1230,6 +1230,7 @@ TEST(Faults, MisusesAreReportedAtTheirKeyOrValue) {
   - { at: 10 ms, device: a, fail: silent, drift: 5 ppm }
   - { at: 10 ms, link: [a, sw], babble: { vl: 20, interval: 1 us }, down: true }
   - { at: 10 ms, device: a, sync_fault: {} }
+  - { at: 10 ms, device: a, babble: { vl: 20, interval: 6.71 us } }
 )";
     const auto r = load(y);
     EXPECT_ERROR(r, loc(y, 20, "sw") + ": faults[0].device: a babbling idiot is an end system; 'sw' is a switch");
@@ -1247,7 +1248,10 @@ TEST(Faults, MisusesAreReportedAtTheirKeyOrValue) {
     EXPECT_ERROR(r, loc(y, 30, "drift") + ": faults[10].drift: one fault per entry: 'drift' and 'fail' given");
     EXPECT_ERROR(r, loc(y, 31, "babble") + ": faults[11].babble: 'babble' applies to device faults only");
     EXPECT_ERROR(r, loc(y, 32, "{}") + ": faults[12].sync_fault: a sync_fault needs 'membership' and/or 'offset'");
-    EXPECT_EQ(r.errors.size(), 15u) << all_errors(r);
+    // 100 Mbit/s: (64 + 8 + 12) B x 80 ns = 6.72 us per frame slot.
+    EXPECT_ERROR(r, loc(y, 33, "6.71 us") + ": faults[13].babble.interval: interval 6.71 us is shorter than one 64 B "
+                                              "frame slot on the link to 'sw' (6.72 us with the IFG): no port sends that fast");
+    EXPECT_EQ(r.errors.size(), 16u) << all_errors(r);
     EXPECT_FALSE(r.ok());
 }
 
