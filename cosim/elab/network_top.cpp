@@ -342,10 +342,22 @@ void network_top::build_faults(const scenario& s) {
             break;
         }
         case fault_config::kind::corrupt: {
-            const std::uint32_t every = f.every;
-            add(f.at, true, [lnk, every] {
-                lnk->a_to_b.set_corruption(every);
-                lnk->b_to_a.set_corruption(every);
+            const std::uint32_t every = f.every, ppm = f.probability_ppm;
+            random_stream* ab = nullptr;
+            random_stream* ba = nullptr;
+            if (every == 0) {   // seeded: one stream per direction, named after the fault
+                const std::string name = "fault/" + std::to_string(n) + "/";
+                fault_rngs_.push_back(std::make_unique<random_stream>(s.seed, name + f.a + "->" + f.b));
+                ab = fault_rngs_.back().get();
+                fault_rngs_.push_back(std::make_unique<random_stream>(s.seed, name + f.b + "->" + f.a));
+                ba = fault_rngs_.back().get();
+                // a_to_b runs from the link's first end as the links list writes it.
+                for (const auto& l : s.network.links)
+                    if (l.a == f.b && l.b == f.a) std::swap(ab, ba);
+            }
+            add(f.at, true, [lnk, every, ab, ba, ppm] {
+                lnk->a_to_b.set_corruption(every, ab, ppm);
+                lnk->b_to_a.set_corruption(every, ba, ppm);
             });
             if (f.until > 0) add(f.until, false, [lnk] {
                 lnk->a_to_b.set_corruption(0);

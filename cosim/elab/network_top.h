@@ -67,6 +67,7 @@ class network_top : public sc_core::sc_module {
         std::pair<port_id, port_id> ends{};   // link faults: the ports at both ends
     };
     std::vector<fault_span> fault_spans_;
+    std::vector<std::unique_ptr<random_stream>> fault_rngs_;   // seeded corruption, per link direction
     void build_faults(const scenario& s);
     void connect_observers();
     std::vector<network_observer*> global_observers_;

@@ -1793,12 +1793,27 @@ void scenario_reader::read_fault(const located& at) {
             } else if (!b) ok = false;
         } else {
             f.what = fault_config::kind::corrupt;
-            const map_view c(d_, v, {"every"}, "a corrupt map, e.g. { every: 10 }");
+            const map_view c(d_, v, {"every", "probability"}, "a corrupt map, e.g. { every: 10 } or { probability: 1 % }");
             if (!c.valid()) return;
-            if (auto x = c.require("every")) {
-                if (auto n = detail::read_integer(d_, *x, 1, 0xffffffffu)) f.every = static_cast<std::uint32_t>(*n);
+            const auto every = c.get("every");
+            const auto prob = c.get("probability");
+            if (every && prob) {
+                d_.error(prob->key_pos, prob->path, "give either 'every' or 'probability', not both");
+                ok = false;
+            } else if (every) {
+                if (auto n = detail::read_integer(d_, *every, 1, 0xffffffffu)) f.every = static_cast<std::uint32_t>(*n);
                 else ok = false;
-            } else ok = false;
+            } else if (prob) {
+                if (auto ppm = detail::read_percent(d_, *prob); ppm && *ppm > 0 && *ppm <= 1'000'000) {
+                    f.probability_ppm = static_cast<std::uint32_t>(*ppm);
+                } else {
+                    if (ppm) d_.error(*prob, "a probability is in (0 %, 100 %]");
+                    ok = false;
+                }
+            } else {
+                d_.error(v, "a corrupt fault needs 'every' (every N-th frame) or 'probability' (e.g. 1 %)");
+                ok = false;
+            }
         }
         read_until(false);
     }

@@ -35,7 +35,13 @@ std::string fault_config::describe() const {
         return d;
     }
     case kind::drift: return device + " drift " + format_ppm(static_cast<double>(drift_ppb) / 1000.0);
-    case kind::corrupt: return "link " + link + " corrupts 1 frame in " + std::to_string(every);
+    case kind::corrupt:
+        if (every == 0) {
+            char pct[32];
+            std::snprintf(pct, sizeof pct, "%g %%", static_cast<double>(probability_ppm) / 1e4);
+            return "link " + link + " corrupts frames with probability " + pct;
+        }
+        return "link " + link + " corrupts 1 frame in " + std::to_string(every);
     }
     return "fault";
 }

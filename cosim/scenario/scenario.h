@@ -80,7 +80,8 @@ struct sync_config {
 //  sync_fault   { at, until?, device: sm, sync_fault: { membership?, offset? } }  a faulty SM
 //  drift        { at, device, drift: 500 ppm }          the oscillator runs at that drift
 //  corrupt      { at, until?, link: [a, b], corrupt: { every: N } }   every N-th frame in
-//               each direction arrives with a bad FCS
+//               each direction arrives with a bad FCS; or { probability: 1 % }: each frame,
+//               drawn from the stream (seed, "fault/<n>/<a>-><b>")
 // until = 0: to the end of the run.
 struct fault_config {
     enum class kind { fail_silent, link_down, restart, babble, sync_fault, drift, corrupt };
@@ -95,7 +96,8 @@ struct fault_config {
     std::uint32_t membership = 0;
     ps_t offset = 0;                      // sync_fault: IN PCFs late (> 0) / early (< 0)
     std::int64_t drift_ppb = 0;           // drift
-    std::uint32_t every = 0;              // corrupt
+    std::uint32_t every = 0;              // corrupt: every N-th frame, or
+    std::uint32_t probability_ppm = 0;    //   each frame with this probability (ppm of 1)
     source_pos pos;
     // One line naming the fault, e.g. "babble sw1 VL 20 every 10 us" (traces, drops.csv).
     std::string describe() const;

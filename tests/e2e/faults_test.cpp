@@ -4,6 +4,7 @@
 // validation/faults/README.md.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 
 #include "tests/e2e/e2e_support.h"
@@ -67,6 +68,39 @@ TEST(faults_e2e, a_corrupted_frame_is_flagged_by_tshark_and_named_in_drops_csv) 
     EXPECT_EQ(std::stoi(bad), 25);
     // Received at es3 intact: 90 + 90 + 45 (es3 sends nothing).
     EXPECT_EQ(std::stoi(good), 225);
+}
+
+// Seeded corruption: the same seed drops the same frames, another seed others; the count is
+// Binomial(100, 0.25) (mean 25, sigma 4.3): within 10..40 for any seed but a 1-in-10^4 one.
+TEST(faults_e2e, seeded_corruption_is_deterministic_per_seed) {
+    const std::string dir = scratch_dir("faults_corrupt_p");
+    std::string text = read_file(source_path("validation/faults/corrupt.yaml"));
+    const std::string every = "corrupt: { every: 4 }";
+    ASSERT_NE(text.find(every), std::string::npos);
+    text.replace(text.find(every), every.size(), "corrupt: { probability: 25 % }");
+    {
+        std::ofstream f(dir + "/p.yaml");
+        f << text;
+    }
+    const auto drops = [&](const std::string& out, int seed) {
+        std::string log;
+        EXPECT_EQ(ttesim("run '" + dir + "/p.yaml' --quiet --seed " + std::to_string(seed) + " --out '" + dir + "/" + out + "'",
+                         &log),
+                  0)
+            << log;
+        return read_file(dir + "/" + out + "/drops.csv");
+    };
+    const std::string a = drops("a", 1), b = drops("b", 1), c = drops("c", 2);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+    for (const std::string* d : {&a, &c}) {
+        int n = 0;
+        for (const auto& line : split(*d, '\n'))
+            if (line.find(",bad_fcs,link sw1-es3 corrupts frames with probability 25 %") != std::string::npos) ++n;
+        EXPECT_GE(n, 10);
+        EXPECT_LE(n, 40);
+        EXPECT_EQ(static_cast<std::size_t>(n) + 1, split(*d, '\n').size()) << "the header and these rows only";
+    }
 }
 
 TEST(faults_e2e, every_fault_start_and_end_is_a_marker_in_sync_csv) {

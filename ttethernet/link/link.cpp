@@ -45,8 +45,7 @@ void link_half::deliver() {
     const ps_t now = now_ps();
     while (!flight_.empty() && flight_.front().last_bit_arrival <= now) {
         in_flight f = flight_.pop_front();
-        if (corrupt_every_ != 0 && ++corrupt_count_ == corrupt_every_) {
-            corrupt_count_ = 0;
+        if ((corrupt_every_ != 0 || corrupt_rng_) && corrupts()) {
             if (rx_observer_) {
                 rx_observer_->on_corrupt(receiver_, *f.txn.frame, now - frame_wire_time(f.txn.frame->size, params_.rate_bps), now);
                 rx_observer_->on_drop(receiver_, *f.txn.frame, drop_reason::bad_fcs, now);
@@ -57,6 +56,13 @@ void link_half::deliver() {
         out->b_transport(f.txn, zero);
     }
     arm_head();
+}
+
+bool link_half::corrupts() {
+    if (corrupt_rng_) return corrupt_rng_->uniform(0, 999'999) < corrupt_ppm_;
+    if (++corrupt_count_ < corrupt_every_) return false;
+    corrupt_count_ = 0;
+    return true;
 }
 
 void link_half::set_down(bool down) {

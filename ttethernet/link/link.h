@@ -8,6 +8,7 @@
 #include <systemc>
 
 #include "ttethernet/core/observer.h"
+#include "ttethernet/core/random.h"
 #include "ttethernet/core/ring.h"
 #include "ttethernet/link/eth_protocol.h"
 
@@ -40,12 +41,15 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
         rx_observer_ = o;
         receiver_ = receiver;
     }
-    // Corruption fault: from now on every `every`-th frame that arrives has a bad FCS; the
-    // receiver discards it (reported at the receiving port: on_corrupt, drop bad_fcs).
-    // 0 ends the fault.
-    void set_corruption(std::uint32_t every) {
+    // Corruption fault: from now on every `every`-th frame that arrives has a bad FCS, or,
+    // with a stream, each frame with probability ppm / 10^6 drawn from `rng` (owned by the
+    // caller); the receiver discards it (reported at the receiving port: on_corrupt, drop
+    // bad_fcs). every = 0 and no stream end the fault.
+    void set_corruption(std::uint32_t every, random_stream* rng = nullptr, std::uint32_t ppm = 0) {
         corrupt_every_ = every;
         corrupt_count_ = 0;
+        corrupt_rng_ = rng;
+        corrupt_ppm_ = ppm;
     }
 
   private:
@@ -64,6 +68,9 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     port_id receiver_;
     bool down_ = false;
     std::uint32_t corrupt_every_ = 0, corrupt_count_ = 0;
+    random_stream* corrupt_rng_ = nullptr;
+    std::uint32_t corrupt_ppm_ = 0;
+    bool corrupts();
     ring<in_flight> flight_;
     sc_core::sc_event head_arrives_;
     std::uint64_t activations_ = 0;

@@ -1188,10 +1188,11 @@ TEST(Faults, EveryKindIsReadWithItsValues) {
   - { at: 5 ms, device: a, sync_fault: { membership: 0x4 } }
   - { at: 40 ms, device: c, drift: -500 ppm }
   - { at: 1 ms, until: 2 ms, link: [sw, c], corrupt: { every: 3 } }
+  - { at: 1 ms, link: [c, sw], corrupt: { probability: 0.5 % } }
 )");
     ASSERT_TRUE(r.ok()) << all_errors(r);
     const auto& f = r.value->faults;
-    ASSERT_EQ(f.size(), 7u);
+    ASSERT_EQ(f.size(), 8u);
     using K = fault_config::kind;
     EXPECT_EQ(f[0].what, K::restart);
     EXPECT_EQ(f[0].until, 20 * ps_per_ms);
@@ -1211,6 +1212,9 @@ TEST(Faults, EveryKindIsReadWithItsValues) {
     EXPECT_EQ(f[6].every, 3u);
     EXPECT_EQ(f[6].a, "sw");
     EXPECT_EQ(f[6].describe(), "link sw-c corrupts 1 frame in 3");
+    EXPECT_EQ(f[7].every, 0u);
+    EXPECT_EQ(f[7].probability_ppm, 5000u);
+    EXPECT_EQ(f[7].describe(), "link c-sw corrupts frames with probability 0.5 %");
     EXPECT_EQ(f[1].describe(), "a babbles VL 20 every 10 us");
     EXPECT_EQ(f[3].describe(), "b faulty SM membership 0x3 PCFs early 2.5 us");
 }
@@ -1231,6 +1235,9 @@ TEST(Faults, MisusesAreReportedAtTheirKeyOrValue) {
   - { at: 10 ms, link: [a, sw], babble: { vl: 20, interval: 1 us }, down: true }
   - { at: 10 ms, device: a, sync_fault: {} }
   - { at: 10 ms, device: a, babble: { vl: 20, interval: 6.71 us } }
+  - { at: 10 ms, link: [a, sw], corrupt: { every: 2, probability: 1 % } }
+  - { at: 10 ms, link: [a, sw], corrupt: { probability: 0 % } }
+  - { at: 10 ms, link: [a, sw], corrupt: {} }
 )";
     const auto r = load(y);
     EXPECT_ERROR(r, loc(y, 20, "sw") + ": faults[0].device: a babbling idiot is an end system; 'sw' is a switch");
@@ -1251,7 +1258,10 @@ TEST(Faults, MisusesAreReportedAtTheirKeyOrValue) {
     // 100 Mbit/s: (64 + 8 + 12) B x 80 ns = 6.72 us per frame slot.
     EXPECT_ERROR(r, loc(y, 33, "6.71 us") + ": faults[13].babble.interval: interval 6.71 us is shorter than one 64 B "
                                               "frame slot on the link to 'sw' (6.72 us with the IFG): no port sends that fast");
-    EXPECT_EQ(r.errors.size(), 16u) << all_errors(r);
+    EXPECT_ERROR(r, loc(y, 34, "probability") + ": faults[14].corrupt.probability: give either 'every' or 'probability', not both");
+    EXPECT_ERROR(r, loc(y, 35, "0 %") + ": faults[15].corrupt.probability: a probability is in (0 %, 100 %]");
+    EXPECT_ERROR(r, loc(y, 36, "{}") + ": faults[16].corrupt: a corrupt fault needs 'every' (every N-th frame) or 'probability'");
+    EXPECT_EQ(r.errors.size(), 19u) << all_errors(r);
     EXPECT_FALSE(r.ok());
 }
 
