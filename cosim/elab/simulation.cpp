@@ -43,6 +43,12 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         if (ec) throw std::runtime_error("cannot create output directory '" + options_.out_dir + "': " + ec.message());
         if (options_.reports) {
             drops_ = std::make_unique<traces::drop_log>(options_.out_dir + "/drops.csv", top_->names());
+            if (!s.faults.empty()) {
+                const network_top* top = top_.get();
+                drops_->set_fault_lookup([top](port_id at, const frame& f, drop_reason why, ps_t when) {
+                    return top->fault_of(at, f, why, when);
+                });
+            }
             top_->attach(drops_.get());
         }
         for (const std::string& point : s.traces.pcap) {
@@ -111,6 +117,15 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
         sync_monitor_ = std::make_unique<sync_monitor>("sync_monitor", top_->devices(), top_->sync().cluster_cycle(),
                                                        std::max<ps_t>(top_->sync().int_cycle_duration / 8, 1),
                                                        *sync_trace_);
+    } else if (!s.faults.empty() && options_.reports && !options_.out_dir.empty() && s.traces.sync) {
+        // Without synchronisation sync.csv holds only the faults' start and end markers.
+        sync_trace_ = std::make_unique<traces::sync_trace>(options_.out_dir + "/sync.csv", top_->names());
+    }
+    if (sync_trace_) {
+        traces::sync_trace* trace = sync_trace_.get();
+        top_->on_fault_marker([trace](ps_t when, const std::string& target, bool start, const std::string& what) {
+            trace->fault_marker(when, target, start, what);
+        });
     }
 }
 

@@ -8,6 +8,7 @@
 #include <systemc>
 
 #include "ttethernet/core/observer.h"
+#include "ttethernet/core/random.h"
 #include "ttethernet/core/ring.h"
 #include "ttethernet/link/eth_protocol.h"
 
@@ -35,6 +36,21 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     // is down; each is reported as a drop with reason link_down.
     void set_down(bool down);
     bool down() const { return down_; }
+    // The receiving end, for faults seen there (corruption).
+    void set_receiver(network_observer* o, port_id receiver) {
+        rx_observer_ = o;
+        receiver_ = receiver;
+    }
+    // Corruption fault: from now on every `every`-th frame that arrives has a bad FCS, or,
+    // with a stream, each frame with probability ppm / 10^6 drawn from `rng` (owned by the
+    // caller); the receiver discards it (reported at the receiving port: on_corrupt, drop
+    // bad_fcs). every = 0 and no stream end the fault.
+    void set_corruption(std::uint32_t every, random_stream* rng = nullptr, std::uint32_t ppm = 0) {
+        corrupt_every_ = every;
+        corrupt_count_ = 0;
+        corrupt_rng_ = rng;
+        corrupt_ppm_ = ppm;
+    }
 
   private:
     struct in_flight {
@@ -48,7 +64,13 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     link_params params_;
     network_observer* observer_ = nullptr;
     port_id sender_;
+    network_observer* rx_observer_ = nullptr;
+    port_id receiver_;
     bool down_ = false;
+    std::uint32_t corrupt_every_ = 0, corrupt_count_ = 0;
+    random_stream* corrupt_rng_ = nullptr;
+    std::uint32_t corrupt_ppm_ = 0;
+    bool corrupts();
     ring<in_flight> flight_;
     sc_core::sc_event head_arrives_;
     std::uint64_t activations_ = 0;
