@@ -33,6 +33,24 @@ ps_t local_clock::local_at(ps_t sim) const {
     return q * tick_;
 }
 
+ps_t local_clock::ceil_scaled(ps_t span) const {
+    const ps_t rate = billion + drift_ppb_;
+    if (rate <= 0 || rate >= 2 * billion) {   // outside the loader's bound: the general way
+        const __int128 target = static_cast<__int128>(span) * billion;
+        auto q = static_cast<ps_t>(std::ceil(static_cast<long double>(span) * billion / static_cast<long double>(rate)));
+        while (static_cast<__int128>(q) * rate < target) ++q;
+        while (static_cast<__int128>(q - 1) * rate >= target) --q;
+        return q;
+    }
+    ps_t a = span / rate;
+    ps_t b = span % rate;
+    if (b < 0) {   // floor division
+        --a;
+        b += rate;
+    }
+    return a * billion + (b * billion + rate - 1) / rate;
+}
+
 ps_t local_clock::sim_at(ps_t local) const {
     // With ticks, `local` is reached when the raw time reaches the next tick boundary.
     if (tick_ > 1) {
@@ -42,14 +60,10 @@ ps_t local_clock::sim_at(ps_t local) const {
     const ps_t span = local - base_local_;
     if (drift_ppb_ == 0) return base_sim_ + span;   // raw_local_at(base_sim + span) == local exactly
     // Ceiling division q = ceil(span * 1e9 / rate), so the returned instant is the first at
-    // which local time has been reached: estimated in long double (within one of the exact
-    // value), then corrected with exact 128-bit products, which need no division.
-    const __int128 target = static_cast<__int128>(span) * billion;
-    const __int128 rate = billion + drift_ppb_;
-    auto q = static_cast<ps_t>(std::ceil(static_cast<long double>(span) * billion / static_cast<long double>(rate)));
-    while (static_cast<__int128>(q) * rate < target) ++q;
-    while (static_cast<__int128>(q - 1) * rate >= target) --q;
-    ps_t sim = base_sim_ + q;
+    // which local time has been reached. Exact in 64 bits (every frame and action converts,
+    // and long double or 128-bit division is slow): with span = a * rate + b, 0 <= b < rate,
+    // q = a * 1e9 + ceil(b * 1e9 / rate), where b * 1e9 < 2e18 because rate < 2e9.
+    ps_t sim = base_sim_ + ceil_scaled(span);
     // From the last correction on (span >= 0) raw_local_at rounds down, so q is exact: local
     // time reaches `local` exactly when elapsed * rate >= span * 1e9. Before it (span < 0)
     // raw_local_at rounds towards zero, i.e. up: step to the first instant that reaches it.

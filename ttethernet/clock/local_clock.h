@@ -42,6 +42,8 @@ class local_clock {
     std::uint64_t version_ = 0;
     // The unquantised local time (ps) at `sim`.
     ps_t raw_local_at(ps_t sim) const;
+    // ceil(span * 1e9 / (1e9 + drift)), exact.
+    ps_t ceil_scaled(ps_t span) const;
 };
 
 } // namespace tte
