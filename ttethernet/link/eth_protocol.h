@@ -14,6 +14,27 @@
 
 namespace tte {
 
+// byte_time / frame_wire_time / frame_slot_time of one rate. Every frame needs several of
+// them; when the rate divides 8e12 (every standard rate) a byte takes a whole number of ps
+// and they are one multiplication instead of a 64-bit division each. Same values.
+class wire_timing {
+  public:
+    explicit wire_timing(std::uint64_t rate_bps)
+        : rate_bps_(rate_bps),
+          ps_per_byte_(rate_bps > 0 && ps_bits_per_byte % rate_bps == 0 ? static_cast<ps_t>(ps_bits_per_byte / rate_bps) : 0) {}
+    ps_t bytes(std::uint64_t n) const { return ps_per_byte_ ? static_cast<ps_t>(n) * ps_per_byte_ : byte_time(n, rate_bps_); }
+    ps_t wire(std::uint32_t frame_bytes) const {
+        const std::uint32_t padded = frame_bytes < min_frame_bytes ? min_frame_bytes : frame_bytes;
+        return bytes(preamble_sfd_bytes + padded);
+    }
+    ps_t slot(std::uint32_t frame_bytes) const { return wire(frame_bytes) + bytes(ifg_bytes); }
+
+  private:
+    static constexpr std::uint64_t ps_bits_per_byte = 8ULL * 1000000000000ULL;   // 8 bits x 1e12 ps/s
+    std::uint64_t rate_bps_;
+    ps_t ps_per_byte_;   // 0: the rate does not divide 8e12, divide every time
+};
+
 enum class eth_command : std::uint8_t { start, abort };
 
 struct eth_transaction {

@@ -3,7 +3,7 @@
 namespace tte {
 
 link_half::link_half(sc_core::sc_module_name name, const link_params& p)
-    : sc_core::sc_module(name), in("in"), out("out"), params_(p) {
+    : sc_core::sc_module(name), in("in"), out("out"), params_(p), timing_(p.rate_bps) {
     in.bind(static_cast<eth_receiver_if&>(*this));
     out.bind(static_cast<eth_sender_if&>(*this));
     SC_METHOD(deliver);
@@ -31,7 +31,7 @@ void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
         if (observer_) observer_->on_drop(sender_, *txn.frame, drop_reason::link_down, now_ps());
         return;
     }
-    const ps_t arrival = txn.first_bit + frame_wire_time(txn.frame->size, params_.rate_bps) + params_.propagation;
+    const ps_t arrival = txn.first_bit + timing_.wire(txn.frame->size) + params_.propagation;
     flight_.push_back({arrival, txn});
     if (flight_.size() == 1) arm_head();
 }

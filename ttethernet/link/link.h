@@ -46,6 +46,7 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     void arm_head();
 
     link_params params_;
+    wire_timing timing_;
     network_observer* observer_ = nullptr;
     port_id sender_;
     bool down_ = false;

@@ -11,13 +11,12 @@ namespace {
 // TTESIM_MUTANT_NO_IFG is defined only for the test-only target ttesim-mutant-no-ifg
 // (tests/e2e/validate_test.cpp): a port that forgets the gap, to show that the validation
 // suites catch a broken timing rule. Compile time only: a normal build has no hook.
-constexpr ps_t transmitter_busy(std::uint32_t frame_bytes, std::uint64_t rate_bps) {
+constexpr bool mutant_no_ifg =
 #ifdef TTESIM_MUTANT_NO_IFG
-    return frame_wire_time(frame_bytes, rate_bps);
+    true;
 #else
-    return frame_slot_time(frame_bytes, rate_bps);
+    false;
 #endif
-}
 } // namespace
 
 const char* to_string(integration_policy p) {
@@ -32,12 +31,16 @@ const char* to_string(integration_policy p) {
 egress_port::egress_port(sc_core::sc_module_name name, const port_params& p, port_id id, frame_receiver& owner,
                          const local_clock& clock, bool source_port)
     : sc_core::sc_module(name), tx("tx"), rx("rx"), params_(p), id_(id), owner_(owner), clock_(clock),
-      source_port_(source_port) {
+      source_port_(source_port), timing_(p.rate_bps) {
     tx.bind(static_cast<eth_sender_if&>(*this));
     rx.bind(static_cast<eth_receiver_if&>(*this));
     SC_METHOD(service);
     sensitive << wake_;
     dont_initialize();
+}
+
+ps_t egress_port::transmitter_busy(std::uint32_t frame_bytes) const {
+    return mutant_no_ifg ? timing_.wire(frame_bytes) : timing_.slot(frame_bytes);
 }
 
 void egress_port::send_tt(frame_ref f) {
@@ -157,7 +160,7 @@ void egress_port::try_start() {
     const ps_t gap_end = free_until(now, resume);
     const ps_t margin = params_.timely_block_margin;
     auto fits = [&](const frame_ref& f) {
-        return gap_end == never || now + transmitter_busy(f->size, params_.rate_bps) + margin <= gap_end;
+        return gap_end == never || now + transmitter_busy(f->size) + margin <= gap_end;
     };
     ps_t wake = never;
     bool blocked = false;
@@ -228,7 +231,7 @@ void egress_port::shutdown() {
 
 void egress_port::stamp_transparent_clock(frame& f, ps_t now) const {
     const ps_t residence = clock_.local_at(now) - f.residence_start;
-    const ps_t link = frame_wire_time(f.size, params_.rate_bps) + params_.link_delay;
+    const ps_t link = timing_.wire(f.size) + params_.link_delay;
     f.pcf.transparent_clock = tc_add_ps(f.pcf.transparent_clock, residence + link);
 }
 
@@ -240,12 +243,12 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
         current_tc_before_ = f->pcf.transparent_clock;
         stamp_transparent_clock(*f, now);
     }
-    const ps_t wire = frame_wire_time(f->size, params_.rate_bps);
+    const ps_t wire = timing_.wire(f->size);
     current_from_ = from;
     current_rc_ = rc_index;
     current_first_ = now;
     current_last_bit_ = now + wire;
-    busy_until_ = now + transmitter_busy(f->size, params_.rate_bps);
+    busy_until_ = now + transmitter_busy(f->size);
     if (from == source::rc) {
         rc_queue& q = rc_[static_cast<std::size_t>(rc_index)];
         q.last_start_before = q.last_start;
@@ -283,12 +286,12 @@ void egress_port::preempt(ps_t now) {
     current_.reset();
     current_from_ = source::none;
     // The cut frame is followed by an inter-frame gap before the TT frame may start.
-    busy_until_ = now + byte_time(ifg_bytes, params_.rate_bps);
+    busy_until_ = now + timing_.bytes(ifg_bytes);
 }
 
 void egress_port::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
     const ps_t now = now_ps();
-    const ps_t first_bit = now - frame_wire_time(txn.frame->size, params_.rate_bps);
+    const ps_t first_bit = now - timing_.wire(txn.frame->size);
     if (observer_) observer_->on_receive(id_, *txn.frame, first_bit, now);
     owner_.receive(id_.port, std::move(txn.frame), first_bit, now);
 }

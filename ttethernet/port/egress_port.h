@@ -111,12 +111,15 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     // outgoing link (wire time + propagation) to its transparent clock (as6802.md §3.2).
     void stamp_transparent_clock(frame& f, ps_t now) const;
     template <typename Q> void drop_all(Q& q);
+    // How long a frame occupies the transmitter: the frame, then the inter-frame gap.
+    ps_t transmitter_busy(std::uint32_t frame_bytes) const;
 
     port_params params_;
     port_id id_;
     frame_receiver& owner_;
     const local_clock& clock_;
     bool source_port_;
+    wire_timing timing_;
     bool down_ = false;
     network_observer* observer_ = nullptr;
 
