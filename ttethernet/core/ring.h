@@ -25,7 +25,7 @@ class ring {
     }
     void push_front(T v) {
         if (size_ == buf_.size()) grow();
-        head_ = head_ == 0 ? buf_.size() - 1 : head_ - 1;
+        head_ = (head_ - 1) & mask_;
         buf_[head_] = std::move(v);
         ++size_;
     }
@@ -49,14 +49,18 @@ class ring {
     }
 
   private:
-    std::size_t index(std::size_t i) const { return (head_ + i) % buf_.size(); }
+    // The capacity is a power of two (8, then doubling), so wrapping is a mask, not a
+    // division: every frame goes through several rings on each hop.
+    std::size_t index(std::size_t i) const { return (head_ + i) & mask_; }
     void grow() {
         std::vector<T> bigger(buf_.empty() ? 8 : buf_.size() * 2);
         for (std::size_t i = 0; i < size_; ++i) bigger[i] = std::move((*this)[i]);
         buf_ = std::move(bigger);
+        mask_ = buf_.size() - 1;
         head_ = 0;
     }
     std::vector<T> buf_;
+    std::size_t mask_ = 0;
     std::size_t head_ = 0;
     std::size_t size_ = 0;
 };
