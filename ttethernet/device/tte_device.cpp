@@ -82,7 +82,16 @@ void tte_device::fail_silent() {
 // --- local-time actions ------------------------------------------------------------------
 
 void tte_device::at_local(ps_t local_time, action a) {
-    heap_.push_back({local_time, seq_++, epoch_, std::move(a)});
+    std::uint32_t slot;
+    if (free_slots_.empty()) {
+        slot = static_cast<std::uint32_t>(slots_.size());
+        slots_.push_back({epoch_, std::move(a)});
+    } else {
+        slot = free_slots_.back();
+        free_slots_.pop_back();
+        slots_[slot] = {epoch_, std::move(a)};
+    }
+    heap_.push_back({local_time, seq_++, slot});
     std::push_heap(heap_.begin(), heap_.end(), later{});
     if (armed_local_ < 0 || local_time < armed_local_) arm_actions();
 }
@@ -112,11 +121,14 @@ void tte_device::serve_actions() {
         }
         if (heap_.front().local > local_now) break;
         std::pop_heap(heap_.begin(), heap_.end(), later{});
-        entry e = std::move(heap_.back());
+        const entry e = heap_.back();
         heap_.pop_back();
-        if (e.epoch != epoch_ || !powered_) continue;
-        if (e.act.kind >= first_base_kind) on_base_action(e.local, e.act);
-        else on_action(e.local, e.act);
+        // Moved out before it runs: the action may schedule others, which reuse slots.
+        pending p = std::move(slots_[e.slot]);
+        free_slots_.push_back(e.slot);
+        if (p.epoch != epoch_ || !powered_) continue;
+        if (p.act.kind >= first_base_kind) on_base_action(e.local, p.act);
+        else on_action(e.local, p.act);
     }
     arm_actions();
 }
@@ -208,7 +220,7 @@ void tte_device::step_clock(ps_t delta, const char* why) {
     // timers stay at their local times: they are positions in the integration cycle.)
     bool moved = false;
     for (entry& e : heap_)
-        if (e.act.kind == pcf_permanent) {
+        if (slots_[e.slot].act.kind == pcf_permanent) {
             e.local += delta;
             moved = true;
         }

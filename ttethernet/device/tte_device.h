@@ -116,9 +116,15 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
 
   private:
     enum base_kind : std::uint32_t { sync_timer = first_base_kind, pcf_permanent, drift_step };
+    // The heap orders small plain keys; the actions (with their frame handles) stay in
+    // slots and move once in and once out, not at every sift. (local, seq) is a total
+    // order, so the actions come out in the same order whatever the heap's layout.
     struct entry {
         ps_t local = 0;
         std::uint64_t seq = 0;
+        std::uint32_t slot = 0;    // index into slots_
+    };
+    struct pending {
         std::uint64_t epoch = 0;   // actions of an earlier life (before a failure) are void
         action act;
     };
@@ -149,6 +155,8 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     mac_address mac_;
     std::vector<std::unique_ptr<egress_port>> ports_;
     std::vector<entry> heap_;
+    std::vector<pending> slots_;
+    std::vector<std::uint32_t> free_slots_;
     std::uint64_t seq_ = 0;
     std::uint64_t epoch_ = 0;
     sc_core::sc_event action_due_;
