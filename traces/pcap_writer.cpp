@@ -25,9 +25,8 @@ struct pcap_capture::record {
     const frame* source = nullptr;  // the frame object reported, to match on_abort
     bool is_transmit = false;
     std::uint32_t length = 0;
-    // Header and frame bytes side by side, so that a record is one fwrite.
-    std::array<std::uint8_t, record_header_bytes + max_frame_bytes> raw{};
-    std::uint8_t* bytes() { return raw.data() + record_header_bytes; }
+    std::array<std::uint8_t, max_frame_bytes> raw{};   // the frame's bytes (write_record adds the header)
+    std::uint8_t* bytes() { return raw.data(); }
 };
 
 namespace {
@@ -59,6 +58,7 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, snaplen ? static_cast<int>(snaplen) : 65535,
                                                  PCAP_TSTAMP_PRECISION_NANO);
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
+    out_.resize(64 * 1024);
     // Our own FILE, so that it gets a larger buffer before libpcap writes the file header:
     // fewer write() calls when every port of a large network is captured.
     std::FILE* file = std::fopen(path.c_str(), "wb");
@@ -167,9 +167,7 @@ void pcap_capture::advance(ps_t event_time) {
 }
 
 void pcap_capture::write_older_than(ps_t limit) {
-    const bool any = !heap_.empty() && heap_.front()->timestamp < limit;
     while (!heap_.empty() && heap_.front()->timestamp < limit) write_oldest();
-    if (any) check_file_error("writing");
 }
 
 void pcap_capture::write_oldest() {
@@ -182,17 +180,28 @@ void pcap_capture::write_oldest() {
 
 void pcap_capture::write_record(record& r) {
     // Nanosecond pcap: the fraction field carries nanoseconds. Sub-nanosecond picoseconds are
-    // truncated. The bytes are what pcap_dump() writes (header, then the captured bytes), in
-    // one fwrite; like pcap_dump(), nothing is written once the stream is in error.
+    // truncated. The bytes are what pcap_dump() writes (header, then the captured bytes),
+    // gathered in out_ and handed to stdio a buffer at a time (an fwrite per record cost
+    // about 150 instructions, a third of the record).
     const ps_t ns = r.timestamp / ps_per_ns;
     const std::uint32_t header[4] = {static_cast<std::uint32_t>(static_cast<std::int32_t>(ns / 1000000000)),
                                      static_cast<std::uint32_t>(ns % 1000000000),
                                      snaplen_ && r.length > snaplen_ ? snaplen_ : r.length, r.length};
-    std::memcpy(r.raw.data(), header, record_header_bytes);
-    std::FILE* f = pcap_dump_file(dumper_);
-    if (!std::ferror(f)) std::fwrite(r.raw.data(), record_header_bytes + header[2], 1, f);
+    const std::size_t n = record_header_bytes + header[2];
+    if (out_used_ + n > out_.size()) drain();
+    std::memcpy(out_.data() + out_used_, header, record_header_bytes);
+    std::memcpy(out_.data() + out_used_ + record_header_bytes, r.bytes(), header[2]);
+    out_used_ += n;
     last_written_ = r.timestamp;
     ++written_;
+}
+
+void pcap_capture::drain() {
+    // Like pcap_dump(), nothing is written once the stream is in error.
+    std::FILE* f = pcap_dump_file(dumper_);
+    if (out_used_ > 0 && !std::ferror(f)) std::fwrite(out_.data(), out_used_, 1, f);
+    out_used_ = 0;
+    check_file_error("writing");
 }
 
 // --- file ------------------------------------------------------------------------------
@@ -206,7 +215,7 @@ void pcap_capture::check_file_error(const char* doing) {
 void pcap_capture::flush() {
     if (!is_open()) return;
     while (!heap_.empty()) write_oldest();
-    check_file_error("writing");
+    drain();
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("flush failed: ") + std::strerror(errno ? errno : EIO));
 }
@@ -225,6 +234,7 @@ void pcap_capture::release_file() {
     // Anything still pending can no longer be written.
     for (record* r : heap_) free_.push_back(r);
     heap_.clear();
+    out_used_ = 0;
 }
 
 void pcap_capture::fail(const std::string& reason) {

@@ -81,6 +81,7 @@ class pcap_capture : public tte::network_observer {
     void write_older_than(ps_t limit);
     void write_oldest();
     void write_record(record& r);
+    void drain();   // out_ to the file; throws on a write error
     void check_file_error(const char* doing);
     void release_file();
     [[noreturn]] void fail(const std::string& reason);
@@ -100,6 +101,9 @@ class pcap_capture : public tte::network_observer {
     std::vector<record*> free_;
     std::vector<record*> heap_;
     std::uint64_t next_sequence_ = 0;
+    // Records written, not yet given to stdio.
+    std::vector<std::uint8_t> out_;
+    std::size_t out_used_ = 0;
 
     ps_t now_ = 0;                     // latest hook time seen
     ps_t last_written_ = 0;            // timestamp of the last record written
