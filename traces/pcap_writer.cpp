@@ -31,6 +31,52 @@ struct pcap_capture::record {
 
 namespace {
 
+// With whole frames captured, the FCS (a CRC over up to 1514 bytes) was most of a record's
+// cost, and every capture along a frame's path computed it again for the same bytes. This
+// remembers the FCS of recently encoded frames, one slot per frame object (by address), and
+// reuses it only when the slot's bytes equal the new record's byte for byte: a memcmp is an
+// order of magnitude cheaper than the CRC, and the comparison makes the cache always right
+// whatever changed in the frame (a PCF's transparent clock, a pooled frame reused). One cache
+// for every capture of the process: the simulation runs on one thread.
+class fcs_cache {
+  public:
+    std::uint32_t fcs_of(const frame& f, const std::uint8_t* bytes, std::size_t n) {
+        slot& s = slots_[(reinterpret_cast<std::uintptr_t>(&f) / alignof(frame)) % slots_.size()];
+        if (s.length == n && std::memcmp(s.bytes.data(), bytes, n) == 0) return s.fcs;
+        s.fcs = crc32_ieee(bytes, n);
+        s.length = static_cast<std::uint32_t>(n);
+        std::memcpy(s.bytes.data(), bytes, n);
+        return s.fcs;
+    }
+
+  private:
+    struct slot {
+        std::uint32_t length = 0;
+        std::uint32_t fcs = 0;
+        std::array<std::uint8_t, max_frame_bytes - fcs_bytes> bytes{};
+    };
+    std::array<slot, 64> slots_{};
+};
+
+fcs_cache& shared_fcs_cache() {
+    static fcs_cache cache;
+    return cache;
+}
+
+// The frame's bytes as encode_frame_prefix(f, out, limit) writes them, with the FCS of a whole
+// frame taken from the cache.
+std::size_t encode_for_capture(const frame& f, std::uint8_t* out, std::size_t limit) {
+    const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
+    // Whole frames beyond the minimum: everything but the FCS (encode_frame_prefix writes all
+    // of it when asked for n - 4 bytes of at least 64), then the FCS, least significant byte
+    // first as on the wire. Shorter frames and snapped records keep the plain path.
+    if (limit < n || n - fcs_bytes < min_frame_bytes) return encode_frame_prefix(f, out, limit);
+    encode_frame_prefix(f, out, n - fcs_bytes);
+    const std::uint32_t fcs = shared_fcs_cache().fcs_of(f, out, n - fcs_bytes);
+    for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
+    return n;
+}
+
 // std::push_heap builds a max-heap; ordering by "later than" puts the oldest record on top.
 struct later_than {
     template <class R>
@@ -162,7 +208,7 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     r->port = at;
     r->source = &f;
     r->is_transmit = is_transmit;
-    r->length = static_cast<std::uint32_t>(encode_frame_prefix(f, r->bytes(), snaplen_ ? snaplen_ : max_frame_bytes));
+    r->length = static_cast<std::uint32_t>(encode_for_capture(f, r->bytes(), snaplen_ ? snaplen_ : max_frame_bytes));
     if (corrupt && r->length == f.size)
         for (std::uint32_t i = r->length - fcs_bytes; i < r->length; ++i) r->bytes()[i] ^= 0xff;
     heap_.push_back(r);

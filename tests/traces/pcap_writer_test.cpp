@@ -101,6 +101,49 @@ TEST(pcap_capture, equal_timestamps_keep_report_order) {
     expect_file(path, {{5000, bytes_of(*a)}, {5000, bytes_of(*b)}});
 }
 
+// Whole frames: the FCS of a frame object is remembered between records (and captures) and
+// reused only for identical bytes. Every record must equal an independent encode_frame of the
+// frame as it was when recorded: the same frame in two captures, the frame after a change
+// (payload and sequence, as a pooled frame reused), two frame objects, the sizes around the
+// 64-byte minimum where the plain path is kept.
+TEST(pcap_capture, whole_frames_carry_the_fcs_of_their_bytes_at_every_record) {
+    frame_pool pool;
+    const std::string path_a = scratch_file("fcs", "sw0.pcap");
+    const std::string path_b = scratch_file("fcs", "node2.pcap");
+    pcap_capture a(path_a, names, sw0, std::nullopt, horizon);
+    pcap_capture b(path_b, names, node2, std::nullopt, horizon);
+    auto f = test::be_frame(pool, 1, 1518, 7);
+    auto g = test::be_frame(pool, 2, 1518, 7);
+    std::vector<expected_record> in_a, in_b;
+    ps_t t = 1000;
+    const auto record = [&](pcap_capture& cap, std::vector<expected_record>& expected, std::uint16_t dev,
+                            const frame& fr) {
+        cap.on_transmit({dev, 0}, fr, t, t + wire(fr));
+        expected.push_back({truncated_to_ns(t), bytes_of(fr)});
+        t += wire(fr) + 1000;
+    };
+    record(a, in_a, sw0, *f);
+    record(b, in_b, node2, *f);            // the same bytes in another capture
+    f->data[0] = 0x5a;                     // the same object, other bytes
+    f->data_len = 1;
+    record(a, in_a, sw0, *f);
+    f->seq = 8;
+    record(b, in_b, node2, *f);
+    record(a, in_a, sw0, *g);
+    record(b, in_b, node2, *f);
+    for (std::uint16_t size : {64, 65, 66, 67, 68, 69, 100}) {
+        auto h = test::critical_frame(pool, traffic_class::rc, 0x20, size, size);
+        record(a, in_a, sw0, *h);
+        record(b, in_b, node2, *h);
+    }
+    a.close();
+    b.close();
+    expect_file(path_a, in_a);
+    expect_file(path_b, in_b);
+    for (const auto* records : {&in_a, &in_b})
+        for (const auto& r : *records) EXPECT_TRUE(decode_frame(r.bytes.data(), r.bytes.size())->fcs_ok);
+}
+
 TEST(pcap_capture, selected_port_only_and_other_devices_ignored) {
     frame_pool pool;
     const std::string path = scratch_file("port", "sw0_1.pcap");
