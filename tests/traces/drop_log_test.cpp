@@ -11,6 +11,13 @@
 namespace tte {
 namespace {
 
+std::string read_all(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
 TEST(drop_log, writes_one_row_per_drop_and_abort_with_reason_and_port) {
     const network_names names = test::test_network();
     frame_pool pool;
@@ -24,11 +31,8 @@ TEST(drop_log, writes_one_row_per_drop_and_abort_with_reason_and_port) {
         EXPECT_EQ(log.rows(), 2u);
         log.close();
     }
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
     const auto& sw = names.devices[test::sw0];
-    EXPECT_EQ(s.str(), "time_ps,device,port,event,class,vl,seq,reason,fault\n"
+    EXPECT_EQ(read_all(path), "time_ps,device,port,event,class,vl,seq,reason,fault\n"
                        "1234567," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,queue_full,\n"
                        "2000000," + sw.name + "," + sw.ports[0].peer + ",abort,BE,3,42,,\n");
 }
@@ -48,11 +52,8 @@ TEST(drop_log, the_fault_column_names_what_the_lookup_says_and_stays_empty_other
         log.on_drop({test::sw0, 1}, *f, drop_reason::queue_full, 6);
         log.close();
     }
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
     const auto& sw = names.devices[test::sw0];
-    EXPECT_EQ(s.str(), "time_ps,device,port,event,class,vl,seq,reason,fault\n"
+    EXPECT_EQ(read_all(path), "time_ps,device,port,event,class,vl,seq,reason,fault\n"
                        "5," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,link_down,link x-y down\n"
                        "6," + sw.name + "," + sw.ports[1].peer + ",drop,BE,3,42,queue_full,\n");
 }
