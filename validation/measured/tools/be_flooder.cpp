@@ -36,13 +36,9 @@ int main(int argc, char** argv) try {
         ("duration", po::value<std::string>()->default_value("5 s"), "how long to send (or until SIGTERM)")
         ("queue", po::value<int>()->default_value(8), "frames the socket may have queued (SO_SNDBUF)")
         ("priority", po::value<int>()->default_value(0), "SCHED_FIFO priority (0: the normal scheduler)");
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    if (vm.count("help")) {
-        std::cout << opts << "\n";
-        return 0;
-    }
-    po::notify(vm);
+    const auto parsed = tte::measured::parse_tool_options(argc, argv, opts);
+    if (!parsed) return 0;
+    const po::variables_map& vm = *parsed;
     const auto dst = mac_address::parse(vm["dst"].as<std::string>());
     if (!dst) throw std::invalid_argument("--dst '" + vm["dst"].as<std::string>() + "' is not a MAC address");
     const std::uint32_t size = measured::parse_size_option("size", vm["size"].as<std::string>() + " B");

@@ -35,13 +35,9 @@ int main(int argc, char** argv) try {
         ("snaplen", po::value<int>()->default_value(96), "bytes kept per frame")
         ("duration", po::value<std::string>()->default_value("60 s"), "stop after this long at the latest")
         ("ready", po::value<std::string>()->default_value(""), "file to create once the capture is live");
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    if (vm.count("help")) {
-        std::cout << opts << "\n";
-        return 0;
-    }
-    po::notify(vm);
+    const auto parsed = tte::measured::parse_tool_options(argc, argv, opts);
+    if (!parsed) return 0;
+    const po::variables_map& vm = *parsed;
     const std::string iface = vm["iface"].as<std::string>(), out = vm["out"].as<std::string>();
     const std::int64_t end = tte::measured::realtime_ns() +
                              tte::measured::parse_time_option("duration", vm["duration"].as<std::string>()) / 1000;

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <iostream>
 #include <stdexcept>
 
 #include "cosim/scenario/units.h"
@@ -82,6 +83,19 @@ std::int64_t parse_time_option(const std::string& name, const std::string& text)
     const auto v = cosim::parse_time(text);
     if (!v) throw std::invalid_argument("--" + name + " '" + text + "': " + v.error);
     return *v;
+}
+
+std::optional<boost::program_options::variables_map> parse_tool_options(
+    int argc, char** argv, const boost::program_options::options_description& opts) {
+    namespace po = boost::program_options;
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, opts), vm);
+    if (vm.count("help")) {
+        std::cout << opts << "\n";
+        return std::nullopt;
+    }
+    po::notify(vm);
+    return vm;
 }
 
 std::uint32_t parse_size_option(const std::string& name, const std::string& text) {

@@ -7,8 +7,11 @@
 // the delay extractor takes capture time minus `created` modulo 2^64 (traces/delay_extractor.h,
 // extract_send_delays), which is exact for any delay below 2^63 ps (106 days).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <boost/program_options.hpp>
 
 #include "ttethernet/core/frame.h"
 
@@ -43,5 +46,10 @@ bool make_realtime(int priority);
 // "100 us" -> ps; "64 B" -> bytes; throw std::invalid_argument naming the option.
 std::int64_t parse_time_option(const std::string& name, const std::string& text);
 std::uint32_t parse_size_option(const std::string& name, const std::string& text);
+
+// The tool's command line against `opts`: nothing (after printing the options) for --help,
+// else the checked values (boost::program_options errors propagate, naming the option).
+std::optional<boost::program_options::variables_map> parse_tool_options(
+    int argc, char** argv, const boost::program_options::options_description& opts);
 
 } // namespace tte::measured

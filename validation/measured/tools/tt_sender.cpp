@@ -40,13 +40,9 @@ int main(int argc, char** argv) try {
         ("start-delay", po::value<std::string>()->default_value("200 ms"), "t0 = the next whole slot after now + this")
         ("priority", po::value<int>()->default_value(50), "SCHED_FIFO priority (0: leave the scheduler alone)")
         ("max-late", po::value<std::string>()->default_value("200 us"), "skip a slot woken up later than this");
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, opts), vm);
-    if (vm.count("help")) {
-        std::cout << opts << "\n";
-        return 0;
-    }
-    po::notify(vm);
+    const auto parsed = tte::measured::parse_tool_options(argc, argv, opts);
+    if (!parsed) return 0;
+    const po::variables_map& vm = *parsed;
 
     std::vector<std::uint32_t> sizes;
     {
