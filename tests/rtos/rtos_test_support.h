@@ -13,6 +13,7 @@
 
 #include "rtos/hal/irq_if.h"
 #include "rtos/io/plant_variables.h"
+#include "rtos/kernel/rtos_params.h"
 #include "rtos/kernel/task_observer.h"
 #include "ttethernet/core/time.h"
 
@@ -20,6 +21,18 @@ namespace tte::rtos::test {
 
 constexpr ps_t us(std::int64_t v) { return v * ps_per_us; }
 constexpr ps_t ms(std::int64_t v) { return v * ps_per_ms; }
+
+// The two-task case of the trace tests: A (priority 2) at 0 and B (priority 1) at 500 us,
+// WCET 1 ms each, period 10 ms, S = 20 us, C = 5 us (overhead_test "lower_priority_release...").
+// By hand: A runs 25..1045 us; B runs 1070..2070 us; deadlines 10 ms and 10.5 ms.
+inline rtos_params a_and_b() {
+    rtos_params p;
+    p.scheduling_overhead = us(20);
+    p.context_switch = us(5);
+    p.tasks = {{"A", ms(10), 0, 0, ms(1), 0, execution_model::wcet, 2, {}},
+               {"B", ms(10), us(500), 0, ms(1), 0, execution_model::wcet, 1, {}}};
+    return p;
+}
 
 struct record {
     std::string pe, task;

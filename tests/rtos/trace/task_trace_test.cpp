@@ -13,18 +13,6 @@
 namespace tte::rtos::test {
 namespace {
 
-// A (priority 2) at 0 and B (priority 1) at 500 us, WCET 1 ms each, S = 20 us, C = 5 us:
-// the case of overhead_test "lower_priority_release...". Kernel phases are reported when
-// they end, with their begin time.
-rtos_params a_and_b() {
-    rtos_params p;
-    p.scheduling_overhead = us(20);
-    p.context_switch = us(5);
-    p.tasks = {{"A", ms(10), 0, 0, ms(1), 0, execution_model::wcet, 2, {}},
-               {"B", ms(10), us(500), 0, ms(1), 0, execution_model::wcet, 1, {}}};
-    return p;
-}
-
 TEST(task_trace, csv_rows) {
     std::ostringstream out;
     task_trace_csv csv(out);

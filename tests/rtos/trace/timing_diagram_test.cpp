@@ -13,17 +13,6 @@
 namespace tte::rtos::test {
 namespace {
 
-// As task_trace_test: A (prio 2) at 0, B (prio 1) at 500 us, WCET 1 ms, S = 20 us, C = 5 us.
-// By hand: A runs 25..1045 us; B runs 1070..2070 us; deadlines 10 ms and 10.5 ms.
-rtos_params a_and_b() {
-    rtos_params p;
-    p.scheduling_overhead = us(20);
-    p.context_switch = us(5);
-    p.tasks = {{"A", ms(10), 0, 0, ms(1), 0, execution_model::wcet, 2, {}},
-               {"B", ms(10), us(500), 0, ms(1), 0, execution_model::wcet, 1, {}}};
-    return p;
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
