@@ -9,15 +9,13 @@ namespace tte {
 
 tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                        const std::vector<port_spec>& ports, bool end_system)
-    : sc_core::sc_module(name), clock_(clock), index_(index), end_system_(end_system), pool_(pool) {
+    : sc_core::sc_module(name), clock_(clock), index_(index), end_system_(end_system), pool_(pool),
+      action_due_(this, [](void* self) { static_cast<tte_device*>(self)->serve_actions(); }) {
     for (const port_spec& p : ports) {
         const port_id id{index_, static_cast<std::uint16_t>(ports_.size())};
         ports_.push_back(
             std::make_unique<egress_port>(("port_" + p.peer).c_str(), p.params, id, *this, clock_, end_system_));
     }
-    SC_METHOD(serve_actions);
-    sensitive << action_due_;
-    dont_initialize();
     SC_METHOD(power_on);   // a late power-on (set_power_on) at its simulation instant
     sensitive << power_event_;
     dont_initialize();
@@ -119,10 +117,7 @@ void tte_device::arm_actions() {
         return;
     }
     armed_local_ = heap_.front().local;
-    const ps_t at = clock_.sim_at(armed_local_);
-    const ps_t now = now_ps();
-    action_due_.cancel();
-    action_due_.notify(to_sc(at > now ? at - now : 0));
+    action_due_.reschedule(clock_.sim_at(armed_local_));   // clamped to now when passed
 }
 
 void tte_device::serve_actions() {

@@ -20,6 +20,7 @@
 #include <systemc>
 
 #include "ttethernet/clock/local_clock.h"
+#include "ttethernet/core/calendar.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/core/random.h"
 #include "ttethernet/port/egress_port.h"
@@ -168,7 +169,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::vector<std::uint32_t> free_slots_;
     std::uint64_t seq_ = 0;
     std::uint64_t epoch_ = 0;
-    sc_core::sc_event action_due_;
+    timer action_due_;
     ps_t armed_local_ = -1;
     std::uint64_t activations_ = 0;
 

@@ -3,12 +3,10 @@
 namespace tte {
 
 link_half::link_half(sc_core::sc_module_name name, const link_params& p)
-    : sc_core::sc_module(name), in("in"), out("out"), params_(p), timing_(p.rate_bps) {
+    : sc_core::sc_module(name), in("in"), out("out"), params_(p), timing_(p.rate_bps),
+      head_arrives_(this, [](void* self) { static_cast<link_half*>(self)->deliver(); }) {
     in.bind(static_cast<eth_receiver_if&>(*this));
     out.bind(static_cast<eth_sender_if&>(*this));
-    SC_METHOD(deliver);
-    sensitive << head_arrives_;
-    dont_initialize();
 }
 
 void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
@@ -37,7 +35,7 @@ void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
 }
 
 void link_half::arm_head() {
-    if (!flight_.empty()) head_arrives_.notify(to_sc(flight_.front().last_bit_arrival - now_ps()));
+    if (!flight_.empty()) head_arrives_.reschedule(flight_.front().last_bit_arrival);
 }
 
 void link_half::deliver() {

@@ -1,12 +1,13 @@
 #pragma once
 // A full-duplex Ethernet link: two independent one-way halves (gem5 EtherLink, ns-3
 // channel). Each half owns the propagation delay and the in-flight frames and has one
-// event armed for the head frame: one event per frame per hop.
+// calendar entry armed for the head frame: one event per frame per hop.
 #include <cstdint>
 #include <string>
 
 #include <systemc>
 
+#include "ttethernet/core/calendar.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/core/random.h"
 #include "ttethernet/core/ring.h"
@@ -21,7 +22,6 @@ struct link_params {
 
 class link_half : public sc_core::sc_module, private eth_receiver_if, private eth_sender_if {
   public:
-    SC_HAS_PROCESS(link_half);
     eth_target_socket in;       // bound by the transmitting port
     eth_initiator_socket out;   // bound to the receiving port
 
@@ -73,7 +73,7 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     std::uint32_t corrupt_ppm_ = 0;
     bool corrupts();
     ring<in_flight> flight_;
-    sc_core::sc_event head_arrives_;
+    timer head_arrives_;
     std::uint64_t activations_ = 0;
 };
 

@@ -31,12 +31,10 @@ const char* to_string(integration_policy p) {
 egress_port::egress_port(sc_core::sc_module_name name, const port_params& p, port_id id, frame_receiver& owner,
                          const local_clock& clock, bool source_port)
     : sc_core::sc_module(name), tx("tx"), rx("rx"), params_(p), id_(id), owner_(owner), clock_(clock),
-      source_port_(source_port), timing_(p.rate_bps) {
+      source_port_(source_port), timing_(p.rate_bps),
+      wake_(this, [](void* self) { static_cast<egress_port*>(self)->service(); }) {
     tx.bind(static_cast<eth_sender_if&>(*this));
     rx.bind(static_cast<eth_receiver_if&>(*this));
-    SC_METHOD(service);
-    sensitive << wake_;
-    dont_initialize();
 }
 
 ps_t egress_port::transmitter_busy(std::uint32_t frame_bytes) const {
@@ -90,17 +88,10 @@ bool egress_port::has_pending() const {
     return false;
 }
 
-void egress_port::arm(ps_t at) {
-    const ps_t now = now_ps();
-    if (at < now) at = now;
-    if (armed_at_ <= at && armed_at_ >= now) return;   // an earlier wake-up is pending already
-    armed_at_ = at;
-    wake_.notify(to_sc(at - now));
-}
+void egress_port::arm(ps_t at) { wake_.notify_at(at); }   // an earlier pending wake-up stays
 
 void egress_port::service() {
     ++activations_;
-    armed_at_ = never;
     try_start();
 }
 

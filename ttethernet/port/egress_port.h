@@ -10,8 +10,8 @@
 //  - preemption: a TT frame aborts a lower-class frame in progress; after an IFG the TT
 //    frame goes out and the aborted frame is later sent again whole.
 // RC frames are shaped per VL: one frame per BAG at most (bag 0 = no shaping).
-// The port has no process of its own for idle time: it arms its wake-up event only when
-// something is queued, so an idle port costs nothing.
+// The port has no process of its own for idle time: it arms its wake-up (a calendar entry)
+// only when something is queued, so an idle port costs nothing.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -19,6 +19,7 @@
 #include <systemc>
 
 #include "ttethernet/clock/local_clock.h"
+#include "ttethernet/core/calendar.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/core/ring.h"
 #include "ttethernet/link/eth_protocol.h"
@@ -54,7 +55,6 @@ class frame_receiver {
 
 class egress_port : public sc_core::sc_module, private eth_receiver_if, private eth_sender_if {
   public:
-    SC_HAS_PROCESS(egress_port);
     eth_initiator_socket tx;
     eth_target_socket rx;
 
@@ -145,8 +145,7 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     };
     next_reservation next_tt_;
 
-    sc_core::sc_event wake_;
-    ps_t armed_at_ = never;
+    timer wake_;
     std::uint64_t activations_ = 0;
     std::uint64_t transmissions_ = 0;
 };

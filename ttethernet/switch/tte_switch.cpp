@@ -8,7 +8,8 @@ namespace tte {
 
 tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                        const std::vector<port_spec>& ports, const switch_params& p)
-    : tte_device(name, index, pool, clock, ports, /*end_system=*/false), params_(p) {
+    : tte_device(name, index, pool, clock, ports, /*end_system=*/false), params_(p),
+      pipeline_head_(this, [](void* self) { static_cast<tte_switch*>(self)->release_delayed(); }) {
     std::sort(params_.tt.begin(), params_.tt.end(), [](auto& a, auto& b) { return a.id < b.id; });
     std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
     for (const auto& vl : params_.tt) tt_state_.emplace_back(vl.period, vl.window_start, vl.window_end);
@@ -19,9 +20,6 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
         for (std::uint16_t p : vl.egress)
             rc_state_[i].queue.push_back(port(p).add_rc_queue(vl.egress_bag, vl.priority, vl.capacity));
     }
-    SC_METHOD(release_delayed);
-    sensitive << pipeline_head_;
-    dont_initialize();
 }
 
 void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {
@@ -33,7 +31,7 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
         if (params_.learning) learn(f->src, in_port);
         const ps_t ready = last_bit + params_.technology_latency;
         pipeline_.push_back({ready, std::move(f), -1, in_port});
-        if (pipeline_.size() == 1) pipeline_head_.notify(to_sc(ready - now_ps()));
+        if (pipeline_.size() == 1) pipeline_head_.notify_at(ready);
         return;
     }
     const std::uint16_t id = f->dst.ct_id_field();
@@ -57,7 +55,7 @@ void tte_switch::receive_rc(std::size_t i, std::uint16_t in_port, frame_ref f, p
     if (!rc_state_[i].policer.accept(local)) return drop(in_port, *f, drop_reason::rc_policing);
     const ps_t ready = now_ps() + params_.technology_latency;
     pipeline_.push_back({ready, std::move(f), static_cast<std::int32_t>(i), in_port});
-    if (pipeline_.size() == 1) pipeline_head_.notify(to_sc(ready - now_ps()));
+    if (pipeline_.size() == 1) pipeline_head_.notify_at(ready);
 }
 
 void tte_switch::on_action(ps_t /*local_time*/, action& a) {
@@ -77,7 +75,7 @@ void tte_switch::release_delayed() {
         for (std::size_t e = 0; e < vl.egress.size(); ++e)
             if (!port(vl.egress[e]).enqueue_rc(st.queue[e], d.frame)) drop(vl.egress[e], *d.frame, drop_reason::queue_full);
     }
-    if (!pipeline_.empty()) pipeline_head_.notify(to_sc(pipeline_.front().ready - now));
+    if (!pipeline_.empty()) pipeline_head_.notify_at(pipeline_.front().ready);
 }
 
 void tte_switch::forward_be(std::uint16_t in_port, frame_ref f) {

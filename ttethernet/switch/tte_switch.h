@@ -80,7 +80,7 @@ class tte_switch : public tte_device {
         std::uint16_t in_port = 0;
     };
     ring<delayed> pipeline_;
-    sc_core::sc_event pipeline_head_;
+    timer pipeline_head_;
     std::vector<std::pair<std::uint64_t, std::uint16_t>> mac_table_;   // sorted by MAC
 };
 

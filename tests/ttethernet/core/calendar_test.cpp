@@ -1,0 +1,177 @@
+// The network calendar: entries fire at their instants, in (time, scheduling order), with
+// sc_event-like notify/reschedule/cancel, and interleave correctly with SystemC processes.
+#include "ttethernet/core/calendar.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace tte {
+namespace {
+
+struct fired {
+    int id;
+    ps_t at;
+    bool operator==(const fired& o) const { return id == o.id && at == o.at; }
+};
+
+// A set of timers that log when they fire; `on_fire` may act on the calendar.
+struct probes {
+    struct probe {
+        probes* owner;
+        int id;
+        std::unique_ptr<timer> t;
+    };
+    std::vector<fired> log;
+    std::vector<std::unique_ptr<probe>> all;
+    std::function<void(int)> on_fire;
+    explicit probes(int n) {
+        for (int i = 0; i < n; ++i) {
+            auto p = std::make_unique<probe>();
+            p->owner = this;
+            p->id = i;
+            p->t = std::make_unique<timer>(p.get(), [](void* self) {
+                auto* pr = static_cast<probe*>(self);
+                pr->owner->log.push_back({pr->id, now_ps()});
+                if (pr->owner->on_fire) pr->owner->on_fire(pr->id);
+            });
+            all.push_back(std::move(p));
+        }
+    }
+    timer& operator[](int i) { return *all[static_cast<std::size_t>(i)]->t; }
+};
+
+// A SystemC thread that acts on the calendar at given instants.
+struct script : sc_core::sc_module {
+    SC_HAS_PROCESS(script);
+    std::vector<std::pair<ps_t, std::function<void()>>> steps;
+    explicit script(sc_core::sc_module_name n) : sc_core::sc_module(n) { SC_THREAD(go); }
+    void go() {
+        for (auto& [at, f] : steps) {
+            if (at > now_ps()) wait(to_sc(at - now_ps()));
+            f();
+        }
+    }
+};
+
+TEST(Calendar, FiresAtTheInstantsInTimeThenSchedulingOrder) {
+    probes p(5);
+    script s("s");
+    s.steps.push_back({0, [&] {
+                           p[0].notify_at(300);
+                           p[1].notify_at(100);
+                           p[2].notify_at(300);   // same instant as 0, scheduled after it
+                           p[3].notify_at(200);
+                           p[4].notify_at(300);
+                       }});
+    sc_core::sc_start(to_sc(1000));
+    const std::vector<fired> want = {{1, 100}, {3, 200}, {0, 300}, {2, 300}, {4, 300}};
+    EXPECT_EQ(p.log, want);
+}
+
+TEST(Calendar, NotifyKeepsTheEarlierRescheduleReplacesCancelRemoves) {
+    probes p(4);
+    script s("s");
+    s.steps.push_back({10, [&] {
+                           p[0].notify_at(500);
+                           p[0].notify_at(700);   // later: ignored
+                           p[1].notify_at(500);
+                           p[1].notify_at(200);   // earlier: wins
+                           p[2].notify_at(200);
+                           p[2].reschedule(800);  // replaced, even though later
+                           p[3].notify_at(300);
+                           p[3].cancel();
+                           EXPECT_TRUE(p[0].pending());
+                           EXPECT_EQ(p[0].due(), 500);
+                           EXPECT_FALSE(p[3].pending());
+                       }});
+    sc_core::sc_start(to_sc(1000));
+    const std::vector<fired> want = {{1, 200}, {0, 500}, {2, 800}};
+    EXPECT_EQ(p.log, want);
+}
+
+TEST(Calendar, AnEntryForTheCurrentInstantRunsAfterThoseAlreadyDue) {
+    probes p(4);
+    script s("s");
+    s.steps.push_back({0, [&] {
+                           p[0].notify_at(100);
+                           p[1].notify_at(100);
+                       }});
+    p.on_fire = [&](int id) {
+        if (id == 0) p[2].notify_at(now_ps());        // now: after 1, same instant
+        if (id == 2) p[3].notify_at(now_ps() - 50);   // the past is clamped to now
+    };
+    sc_core::sc_start(to_sc(1000));
+    const std::vector<fired> want = {{0, 100}, {1, 100}, {2, 100}, {3, 100}};
+    EXPECT_EQ(p.log, want);
+}
+
+TEST(Calendar, AProcessSchedulingForNowGetsItInTheSameInstant) {
+    probes p(2);
+    script s("s");
+    s.steps.push_back({250, [&] { p[0].notify_at(250); }});
+    s.steps.push_back({400, [&] {
+                           p[1].notify_at(900);
+                           p[1].notify_at(400);   // an earlier head re-arms the kernel event
+                       }});
+    sc_core::sc_start(to_sc(1000));
+    const std::vector<fired> want = {{0, 250}, {1, 400}};
+    EXPECT_EQ(p.log, want);
+}
+
+// Random operations against a naive model: every firing must be the pending entry with the
+// smallest (time, scheduling order), at its time; nothing may fire twice or be lost.
+TEST(Calendar, RandomOperationsMatchANaiveModel) {
+    constexpr int n = 64;
+    probes p(n);
+    std::map<int, std::pair<ps_t, std::uint64_t>> model;   // id -> (due, order)
+    std::uint64_t order = 0;
+    std::mt19937_64 rng(7);
+    int fired_count = 0, mismatches = 0;
+    auto act = [&] {
+        for (int k = 0; k < 3; ++k) {
+            const int id = static_cast<int>(rng() % n);
+            const ps_t at = now_ps() + static_cast<ps_t>(rng() % 50);   // many ties
+            switch (rng() % 4) {
+            case 0:
+            case 1: {   // notify: keeps the earlier
+                auto it = model.find(id);
+                if (it == model.end() || at < it->second.first) model[id] = {at, order++};
+                p[id].notify_at(at);
+                break;
+            }
+            case 2:
+                model[id] = {at, order++};
+                p[id].reschedule(at);
+                break;
+            default:
+                model.erase(id);
+                p[id].cancel();
+            }
+        }
+    };
+    p.on_fire = [&](int id) {
+        ++fired_count;
+        auto best = model.begin();
+        for (auto it = model.begin(); it != model.end(); ++it)
+            if (it->second < best->second) best = it;
+        if (best == model.end() || best->first != id || best->second.first != now_ps()) ++mismatches;
+        model.erase(id);
+        if (fired_count < 20000) act();
+    };
+    script s("s");
+    s.steps.push_back({0, [&] {
+                           for (int i = 0; i < 10; ++i) act();
+                       }});
+    sc_core::sc_start(to_sc(10 * ps_per_ms));
+    EXPECT_GE(fired_count, 20000);
+    EXPECT_EQ(mismatches, 0);
+    EXPECT_TRUE(model.empty());   // what the model still holds never fired
+}
+
+} // namespace
+} // namespace tte

@@ -1,0 +1,121 @@
+#include "ttethernet/core/calendar.h"
+
+namespace tte {
+
+calendar& calendar::current() {
+    // One per simulation context. Never deleted: the kernel may still refer to its process
+    // until the context itself goes away at exit.
+    static calendar* instance = nullptr;
+    static sc_core::sc_simcontext* owner = nullptr;
+    if (!instance || owner != sc_core::sc_get_curr_simcontext()) {
+        owner = sc_core::sc_get_curr_simcontext();
+        instance = new calendar("tte_calendar");
+    }
+    return *instance;
+}
+
+calendar::calendar(sc_core::sc_module_name name) : sc_core::sc_module(name) {
+    SC_METHOD(run);
+    sensitive << wake_;
+    dont_initialize();
+}
+
+std::uint32_t calendar::add_timer(void* owner, callback fn) {
+    targets_.push_back({fn, owner});
+    pos_.push_back(npos);
+    return static_cast<std::uint32_t>(targets_.size() - 1);
+}
+
+void calendar::sift_up(std::size_t i) {
+    const key k = heap_[i];
+    while (i > 0) {
+        const std::size_t parent = (i - 1) / arity;
+        if (!before(k, heap_[parent])) break;
+        place(i, heap_[parent]);
+        i = parent;
+    }
+    place(i, k);
+}
+
+void calendar::sift_down(std::size_t i) {
+    const key k = heap_[i];
+    const std::size_t n = heap_.size();
+    for (;;) {
+        const std::size_t first = arity * i + 1;
+        if (first >= n) break;
+        const std::size_t last = first + arity < n ? first + arity : n;
+        std::size_t child = first;
+        for (std::size_t c = first + 1; c < last; ++c)
+            if (before(heap_[c], heap_[child])) child = c;
+        if (!before(heap_[child], k)) break;
+        place(i, heap_[child]);
+        i = child;
+    }
+    place(i, k);
+}
+
+void calendar::remove_at(std::size_t i) {
+    pos_[heap_[i].id] = npos;
+    const key last = heap_.back();
+    heap_.pop_back();
+    if (i == heap_.size()) return;
+    place(i, last);
+    if (i > 0 && before(last, heap_[(i - 1) / arity]))
+        sift_up(i);
+    else
+        sift_down(i);
+}
+
+void calendar::notify_at(std::uint32_t id, ps_t at) {
+    const ps_t now = now_ps();
+    if (at < now) at = now;
+    const std::uint32_t p = pos_[id];
+    if (p != npos) {
+        if (heap_[p].at <= at) return;   // due earlier already
+        heap_[p].at = at;
+        heap_[p].seq = seq_++;
+        sift_up(p);
+    } else {
+        heap_.push_back({at, seq_++, id});
+        pos_[id] = static_cast<std::uint32_t>(heap_.size() - 1);
+        sift_up(heap_.size() - 1);
+    }
+    arm();
+}
+
+void calendar::reschedule(std::uint32_t id, ps_t at) {
+    if (pos_[id] != npos) remove_at(pos_[id]);
+    notify_at(id, at);
+}
+
+void calendar::cancel(std::uint32_t id) {
+    if (pos_[id] != npos) remove_at(pos_[id]);
+    // The kernel event may stay armed for the cancelled instant: run() then finds nothing
+    // due and arms the next one.
+}
+
+void calendar::arm() {
+    if (running_ || heap_.empty()) return;
+    const ps_t head = heap_.front().at;
+    if (head >= armed_at_) return;
+    armed_at_ = head;
+    wake_.notify(to_sc(head - now_ps()));
+}
+
+void calendar::run() {
+    ++activations_;
+    armed_at_ = never;
+    running_ = true;
+    const ps_t now = now_ps();
+    while (!heap_.empty() && heap_.front().at <= now) {
+        const std::uint32_t id = heap_.front().id;
+        remove_at(0);
+        ++fired_;
+        const target t = targets_[id];   // a copy: the callback may add timers
+        t.fn(t.owner);
+    }
+    running_ = false;
+    arm();
+}
+
+} // namespace tte

@@ -1,0 +1,107 @@
+#pragma once
+// The network model's own event calendar. Every timed wake-up of the network (a link's next
+// arrival, a port's wake-up, a device's next local-time action, a switch's latency pipeline)
+// is an entry here, and the SystemC kernel sees one event only: the calendar's head.
+//
+// Why: the kernel keeps timed notifications in a heap of pointers to separately allocated
+// notification objects, and triggering one touches the event and its process. With the
+// thousands of links and ports of a large network pending at once, that was 40 % of a
+// 128-end-system run (sc_ppq heapify, sc_notify_time_compare, sc_event::trigger) and more at
+// 1024. Here the heap is one contiguous array of small keys.
+//
+// Order: entries due at the same instant run in the order they were (re)scheduled, a total
+// order (time, then sequence number) independent of the heap's layout. An entry scheduled
+// for the current instant from inside a callback runs in the same activation, after every
+// entry already due — where a SystemC delta notification would run, after the current delta.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <systemc>
+
+#include "ttethernet/core/time.h"
+
+namespace tte {
+
+class calendar : public sc_core::sc_module {
+  public:
+    using callback = void (*)(void* owner);
+    static constexpr std::uint32_t npos = std::numeric_limits<std::uint32_t>::max();
+
+    // The calendar of the current simulation context, created on first use (elaboration).
+    static calendar& current();
+
+    std::uint32_t add_timer(void* owner, callback fn);
+    // Wake `id` at `at` (sim time, clamped to now) unless it is due earlier already.
+    void notify_at(std::uint32_t id, ps_t at);
+    // Wake `id` at `at`, replacing a pending wake-up.
+    void reschedule(std::uint32_t id, ps_t at);
+    void cancel(std::uint32_t id);
+    bool pending(std::uint32_t id) const { return pos_[id] != npos; }
+    ps_t due(std::uint32_t id) const { return pending(id) ? heap_[pos_[id]].at : -1; }
+
+    // Callbacks run since the start (model events, for the cost accounting).
+    std::uint64_t fired() const { return fired_; }
+    // Kernel activations of the calendar (distinct instants with something due).
+    std::uint64_t activations() const { return activations_; }
+
+  private:
+    SC_HAS_PROCESS(calendar);
+    explicit calendar(sc_core::sc_module_name name);
+    // 16 bytes, so that the four children of a node share a cache line. The sequence number
+    // wraps; it only orders entries due at the same instant, compared modulo 2^32.
+    struct key {
+        ps_t at = 0;
+        std::uint32_t seq = 0;
+        std::uint32_t id = 0;
+    };
+    struct target {
+        callback fn = nullptr;
+        void* owner = nullptr;
+    };
+    static bool before(const key& a, const key& b) {
+        return a.at != b.at ? a.at < b.at : static_cast<std::int32_t>(a.seq - b.seq) < 0;
+    }
+    static constexpr std::size_t arity = 4;   // a 4-ary heap: half the depth of a binary one
+    void place(std::size_t i, const key& k) {
+        heap_[i] = k;
+        pos_[k.id] = static_cast<std::uint32_t>(i);
+    }
+    void sift_up(std::size_t i);
+    void sift_down(std::size_t i);
+    void remove_at(std::size_t i);
+    void arm();
+    void run();
+
+    std::vector<key> heap_;
+    std::vector<std::uint32_t> pos_;     // per timer: its index in heap_, or npos
+    std::vector<target> targets_;        // per timer
+    std::uint32_t seq_ = 0;
+    static constexpr ps_t never = std::numeric_limits<ps_t>::max();
+    ps_t armed_at_ = never;              // the kernel event's pending time
+    bool running_ = false;
+    sc_core::sc_event wake_;
+    std::uint64_t fired_ = 0;
+    std::uint64_t activations_ = 0;
+};
+
+// A component's handle on one calendar entry, with sc_event-like calls.
+class timer {
+  public:
+    timer(void* owner, calendar::callback fn) : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn)) {}
+    timer(const timer&) = delete;
+    timer& operator=(const timer&) = delete;
+    // Due at `at` unless due earlier already (sc_event::notify semantics).
+    void notify_at(ps_t at) { cal_->notify_at(id_, at); }
+    // Due at `at`, whatever was pending.
+    void reschedule(ps_t at) { cal_->reschedule(id_, at); }
+    void cancel() { cal_->cancel(id_); }
+    bool pending() const { return cal_->pending(id_); }
+    ps_t due() const { return cal_->due(id_); }
+
+  private:
+    calendar* cal_;
+    std::uint32_t id_;
+};
+
+} // namespace tte
