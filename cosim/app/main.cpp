@@ -149,7 +149,9 @@ int cmd_run(const std::vector<std::string>& args) {
         ("seed,s", po::value<std::string>(), "random seed (overrides the file)")
         ("set", po::value<std::vector<std::string>>()->composing(),
          "override a scenario value: --set network.rate='1 Gbit/s' (repeatable)")
-        ("quiet,q", "print nothing but errors");
+        ("quiet,q", "print nothing but errors")
+        ("no-run-ahead", "serve every network event at the kernel's time (slower; the outputs are the same, "
+                         "which this option lets you check)");
     const po::variables_map vm = parse_command(args, opts);
     if (vm.count("help")) {
         std::cout << "Usage: ttesim run FILE [options]\n\n"
@@ -188,6 +190,7 @@ int cmd_run(const std::vector<std::string>& args) {
     cosim::run_options ro;
     ro.out_dir = vm["out"].as<std::string>();
     ro.progress = !quiet && isatty(STDERR_FILENO);
+    ro.run_ahead = vm.count("no-run-ahead") == 0;
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     cosim::simulation sim(*r.value, ro);

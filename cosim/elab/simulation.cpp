@@ -1,6 +1,7 @@
 #include "cosim/elab/simulation.h"
 
 #include "cosim/elab/sync_monitor.h"
+#include "ttethernet/core/calendar.h"
 #include "traces/plot/svg_plot.h"
 
 #include <csignal>
@@ -145,6 +146,7 @@ run_report simulation::run(std::ostream& log) {
     bool shown_progress = false;
     while (t < duration && !stop_requested) {
         const ps_t step = std::min(slice, duration - t);
+        if (calendar* cal = calendar::find()) cal->run_ahead_until(options_.run_ahead ? t + step : -1);
         sc_core::sc_start(to_sc(step));
         t += step;
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

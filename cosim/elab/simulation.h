@@ -28,6 +28,10 @@ struct run_options {
     // log, synchronisation trace and monitor, task trace or reports — so that a benchmark
     // measures the model alone (frame-hops and activations are counted regardless).
     bool reports = true;
+    // The network calendar may serve events no SystemC process can observe ahead of the
+    // kernel (ttethernet/core/calendar.h); false: every event at the kernel's time. The
+    // outputs are the same either way (tests/e2e/determinism_test.cpp).
+    bool run_ahead = true;
 };
 
 struct run_report {

@@ -88,5 +88,58 @@ TEST(determinism, same_seed_identical_outputs_across_out_dirs_and_seed_changes_d
     EXPECT_NE(read_file(a + "/rt.sw.pcap"), read_file(c + "/rt.sw.pcap"));
 }
 
+// The kernel line of run.txt: "kernel: N delta cycles, ...".
+std::uint64_t delta_cycles(const std::string& path) {
+    for (const std::string& line : split(read_file(path), '\n'))
+        if (line.rfind("kernel: ", 0) == 0) return std::stoull(line.substr(8));
+    return 0;
+}
+
+// Running ahead (ttethernet/core/calendar.h) serves network events between two kernel
+// activities without returning to the kernel; it must change no output. Checked on a
+// co-simulation (RTOS nodes on synchronised clocks, plant, sensors: SystemC processes
+// interleaved with the network), a network with pcap captures, and scripted faults (a link
+// cut and an SM restart acting from SystemC processes).
+TEST(determinism, running_ahead_changes_no_output) {
+    struct one_case {
+        const char* name;
+        const char* file;
+        const char* args;
+    };
+    const one_case cases[] = {
+        {"acc", "topologies/acc_10ms_sync.yaml", " --quiet --duration '2 s' --set traces.sync=true"},
+        {"star", "topologies/star.yaml", " --quiet --duration '500 ms'"},
+        {"link_cut", "validation/faults/link_cut.yaml", " --quiet"},
+        {"restart", "validation/faults/restart.yaml", " --quiet"},
+    };
+    for (const one_case& c : cases) {
+        const std::string ahead = scratch_dir(std::string("ahead_") + c.name);
+        const std::string plain = scratch_dir(std::string("plain_") + c.name);
+        const std::string run = "run '" + source_path(c.file) + "'" + c.args;
+        std::string log;
+        ASSERT_EQ(ttesim(run + " --out '" + ahead + "'", &log), 0) << c.name << ": " << log;
+        ASSERT_EQ(ttesim(run + " --no-run-ahead --out '" + plain + "'", &log), 0) << c.name << ": " << log;
+        const auto names = files_in(ahead);
+        EXPECT_EQ(names, files_in(plain)) << c.name;
+        EXPECT_GE(names.size(), 4u) << c.name;
+        for (const std::string& name : names) {
+            if (name == "run.txt") continue;
+            const std::string x = read_file(ahead + "/" + name);
+            EXPECT_FALSE(x.empty()) << c.name << "/" << name;
+            EXPECT_TRUE(x == read_file(plain + "/" + name)) << c.name << "/" << name << " differs when running ahead";
+        }
+        // run.txt: the same but for the kernel's delta cycles, which running ahead saves.
+        std::string a_txt, p_txt;
+        for (const std::string& line : split(run_txt_without_host_lines(ahead + "/run.txt"), '\n'))
+            if (line.rfind("kernel: ", 0) != 0) a_txt += line + "\n";
+        for (const std::string& line : split(run_txt_without_host_lines(plain + "/run.txt"), '\n'))
+            if (line.rfind("kernel: ", 0) != 0) p_txt += line + "\n";
+        EXPECT_EQ(a_txt, p_txt) << c.name;
+        const std::uint64_t d_ahead = delta_cycles(ahead + "/run.txt"), d_plain = delta_cycles(plain + "/run.txt");
+        EXPECT_GT(d_plain, 0u) << c.name;
+        EXPECT_LT(d_ahead, d_plain * 3 / 4) << c.name << ": running ahead saved few kernel delta cycles";
+    }
+}
+
 } // namespace
 } // namespace tte::test

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "ttethernet/core/calendar.h"
+
 namespace tte::test {
 
 std::vector<recorder::tx> recorder::sent_by(std::uint16_t dev, traffic_class cls, int vl) const {
@@ -37,7 +39,11 @@ bench::bench(const std::string& yaml, const cosim::load_options& options) {
 bench::~bench() = default;
 
 void bench::run() { run_for(scenario_.duration); }
-void bench::run_for(ps_t t) { sc_core::sc_start(to_sc(t)); }
+void bench::run_for(ps_t t) {
+    // As simulation::run does: the network calendar may run ahead within this sc_start.
+    if (calendar* cal = calendar::find()) cal->run_ahead_until(now_ps() + t);
+    sc_core::sc_start(to_sc(t));
+}
 
 int bench::device(const std::string& name) const { return scenario_.device_index(name); }
 

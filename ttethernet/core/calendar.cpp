@@ -2,16 +2,23 @@
 
 namespace tte {
 
+namespace {
+// One per simulation context. Never deleted: the kernel may still refer to its process
+// until the context itself goes away at exit.
+calendar* instance = nullptr;
+sc_core::sc_simcontext* instance_context = nullptr;
+} // namespace
+
 calendar& calendar::current() {
-    // One per simulation context. Never deleted: the kernel may still refer to its process
-    // until the context itself goes away at exit.
-    static calendar* instance = nullptr;
-    static sc_core::sc_simcontext* owner = nullptr;
-    if (!instance || owner != sc_core::sc_get_curr_simcontext()) {
-        owner = sc_core::sc_get_curr_simcontext();
+    if (!instance || instance_context != sc_core::sc_get_curr_simcontext()) {
+        instance_context = sc_core::sc_get_curr_simcontext();
         instance = new calendar("tte_calendar");
     }
     return *instance;
+}
+
+calendar* calendar::find() {
+    return instance && instance_context == sc_core::sc_get_curr_simcontext() ? instance : nullptr;
 }
 
 calendar::calendar(sc_core::sc_module_name name) : sc_core::sc_module(name) {
@@ -99,20 +106,37 @@ void calendar::arm() {
     const ps_t head = heap_.front().at;
     if (head >= armed_at_) return;
     armed_at_ = head;
-    wake_.notify(to_sc(head - now_ps()));
+    wake_.notify(to_sc(head - kernel_now_ps()));
+}
+
+void calendar::fire_head() {
+    const std::uint32_t id = heap_.front().id;
+    remove_at(0);
+    ++fired_;
+    const target t = targets_[id];   // a copy: the callback may add timers
+    t.fn(t.owner);
 }
 
 void calendar::run() {
     ++activations_;
     armed_at_ = never;
     running_ = true;
-    const ps_t now = now_ps();
-    while (!heap_.empty() && heap_.front().at <= now) {
-        const std::uint32_t id = heap_.front().id;
-        remove_at(0);
-        ++fired_;
-        const target t = targets_[id];   // a copy: the callback may add timers
-        t.fn(t.owner);
+    const ps_t now = kernel_now_ps();
+    while (!heap_.empty() && heap_.front().at <= now) fire_head();
+    // Ahead: only while no other process is runnable now (it could touch the network at
+    // this instant), and only before the kernel's next activity and the end of the run.
+    if (ahead_limit_ > now && !heap_.empty() && !targets_[heap_.front().id].external &&
+        !sc_core::sc_pending_activity_at_current_time()) {
+        // (The kernel answers its maximum time when nothing is pending: compare unsigned.)
+        const std::uint64_t to_next = sc_core::sc_time_to_pending_activity().value();
+        const auto room = static_cast<std::uint64_t>(ahead_limit_ - now);
+        const ps_t horizon = to_next < room ? now + static_cast<ps_t>(to_next) : ahead_limit_;
+        while (!heap_.empty() && heap_.front().at < horizon && !targets_[heap_.front().id].external) {
+            detail::network_now = heap_.front().at;
+            ++served_ahead_;
+            fire_head();
+        }
+        detail::network_now = -1;
     }
     running_ = false;
     arm();

@@ -13,6 +13,17 @@
 // order (time, then sequence number) independent of the heap's layout. An entry scheduled
 // for the current instant from inside a callback runs in the same activation, after every
 // entry already due — where a SystemC delta notification would run, after the current delta.
+//
+// Running ahead: most network work (frames on links, switch pipelines, PCF handling in
+// devices without a processing element) is seen by no SystemC process. When the kernel has
+// nothing else to do before instant H, the calendar serves such entries up to (not
+// including) H in the same activation, with now_ps() giving each entry's instant, instead
+// of returning to the kernel for every instant. It stops at the first entry marked
+// `external` (its callback may touch a SystemC process: a device whose clock a processing
+// element follows) and at the limit set by run_ahead_until() (the end of the current
+// sc_start; no limit set: no running ahead). Since nothing observable happens between two
+// kernel activities, the order of every callback, and so every output, is the same as
+// without running ahead; only the kernel's delta-cycle count drops.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -31,7 +42,15 @@ class calendar : public sc_core::sc_module {
     // The calendar of the current simulation context, created on first use (elaboration).
     static calendar& current();
 
+    // The calendar if one was created, else nullptr.
+    static calendar* find();
+
     std::uint32_t add_timer(void* owner, callback fn);
+    // `external`: the callback may touch a SystemC process, so it runs at the kernel's time.
+    void set_external(std::uint32_t id, bool external) { targets_[id].external = external; }
+    // Allow running ahead up to `limit` (sim time, exclusive), e.g. the end of the next
+    // sc_start; -1: never run ahead.
+    void run_ahead_until(ps_t limit) { ahead_limit_ = limit; }
     // Wake `id` at `at` (sim time, clamped to now) unless it is due earlier already.
     void notify_at(std::uint32_t id, ps_t at);
     // Wake `id` at `at`, replacing a pending wake-up.
@@ -42,8 +61,9 @@ class calendar : public sc_core::sc_module {
 
     // Callbacks run since the start (model events, for the cost accounting).
     std::uint64_t fired() const { return fired_; }
-    // Kernel activations of the calendar (distinct instants with something due).
+    // Kernel activations of the calendar, and callbacks served ahead of the kernel.
     std::uint64_t activations() const { return activations_; }
+    std::uint64_t served_ahead() const { return served_ahead_; }
 
   private:
     SC_HAS_PROCESS(calendar);
@@ -58,6 +78,7 @@ class calendar : public sc_core::sc_module {
     struct target {
         callback fn = nullptr;
         void* owner = nullptr;
+        bool external = false;
     };
     static bool before(const key& a, const key& b) {
         return a.at != b.at ? a.at < b.at : static_cast<std::int32_t>(a.seq - b.seq) < 0;
@@ -72,6 +93,7 @@ class calendar : public sc_core::sc_module {
     void remove_at(std::size_t i);
     void arm();
     void run();
+    void fire_head();
 
     std::vector<key> heap_;
     std::vector<std::uint32_t> pos_;     // per timer: its index in heap_, or npos
@@ -80,15 +102,19 @@ class calendar : public sc_core::sc_module {
     static constexpr ps_t never = std::numeric_limits<ps_t>::max();
     ps_t armed_at_ = never;              // the kernel event's pending time
     bool running_ = false;
+    ps_t ahead_limit_ = -1;
     sc_core::sc_event wake_;
     std::uint64_t fired_ = 0;
     std::uint64_t activations_ = 0;
+    std::uint64_t served_ahead_ = 0;
 };
 
 // A component's handle on one calendar entry, with sc_event-like calls.
 class timer {
   public:
     timer(void* owner, calendar::callback fn) : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn)) {}
+    // The callback may touch a SystemC process: never run it ahead of the kernel.
+    void set_external(bool e) { cal_->set_external(id_, e); }
     timer(const timer&) = delete;
     timer& operator=(const timer&) = delete;
     // Due at `at` unless due earlier already (sc_event::notify semantics).

@@ -47,8 +47,22 @@ constexpr ps_t frame_slot_time(std::uint32_t frame_bytes, std::uint64_t rate_bps
 inline sc_core::sc_time to_sc(ps_t t) {
     return sc_core::sc_time::from_value(static_cast<sc_dt::uint64>(t));
 }
-// sc_time_stamp() is a library call; the simcontext's time_stamp() is inline, and the
-// model asks for the time several times per frame.
-inline ps_t now_ps() { return static_cast<ps_t>(sc_core::sc_get_curr_simcontext()->time_stamp().value()); }
+// The kernel's time. sc_time_stamp() is a library call; the simcontext's time_stamp() is
+// inline, and the model asks for the time several times per frame.
+inline ps_t kernel_now_ps() { return static_cast<ps_t>(sc_core::sc_get_curr_simcontext()->time_stamp().value()); }
+
+namespace detail {
+// While the network calendar runs ahead of the kernel (calendar.h: through entries that no
+// SystemC process can observe, up to the kernel's next activity), the instant of the entry
+// being served; -1 otherwise.
+inline ps_t network_now = -1;
+} // namespace detail
+
+// The current instant as the model sees it: the kernel's time, or the calendar's while it
+// runs ahead.
+inline ps_t now_ps() {
+    const ps_t ahead = detail::network_now;
+    return ahead >= 0 ? ahead : kernel_now_ps();
+}
 
 } // namespace tte

@@ -1,6 +1,7 @@
 #include "ttethernet/device/tte_device.h"
 
 #include <algorithm>
+#include <cassert>
 
 #include "ttethernet/core/frame_codec.h"
 #include "ttethernet/sync/permanence.h"
@@ -265,6 +266,9 @@ void tte_device::step_clock(ps_t delta, const char* why) {
 }
 
 void tte_device::clock_changed() {
+    // Listeners exist only on devices whose actions are external, so this never runs ahead
+    // of the kernel (a listener re-arms SystemC events relative to the kernel's time).
+    assert(clock_listeners_.empty() || detail::network_now < 0);
     for (const auto& f : clock_listeners_) f();
 }
 

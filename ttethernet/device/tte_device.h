@@ -68,8 +68,13 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void set_power_on(ps_t sim_time) { power_on_at_ = sim_time; }
     void set_mac(const mac_address& m) { mac_ = m; }
     // Called after every change of this device's clock (a synchronisation step, a drift-walk
-    // step), e.g. to re-arm a PE that runs on it (rtos::rtos::clock_changed).
-    void add_clock_listener(std::function<void()> f) { clock_listeners_.push_back(std::move(f)); }
+    // step), e.g. to re-arm a PE that runs on it (rtos::rtos::clock_changed). The listener
+    // acts on SystemC processes, so from now on the device's actions (where its clock
+    // changes) run at the kernel's time, never ahead of it (calendar.h).
+    void add_clock_listener(std::function<void()> f) {
+        clock_listeners_.push_back(std::move(f));
+        action_due_.set_external(true);
+    }
 
     // --- faults and power (called at their simulation instants) ---
     // A power-on after a failure (a restart) starts the role again from its power-on state.

@@ -2,6 +2,9 @@
 // system's clock, the RTOS follows every change of that clock (here the drift walk of
 // network.clock; a synchronisation step goes through the same tte_device clock listener);
 // independent, it releases on its own drifting clock. Each TEST runs one simulation.
+// The walk steps every 310 us of local time, so that no step falls on a release instant
+// (k ms) within the run: at a common instant the kernel may run either first, and a release
+// after the step sees the new rate extrapolated backwards, not the clock's history.
 #include <gtest/gtest.h>
 
 #include "tests/support/bench.h"
@@ -15,7 +18,7 @@ const char* const scenario_text = R"(name: nodes_clock
 duration: 20 ms
 network:
   cluster_cycle: 1 ms
-  clock: { min_ppm: 50 ppm, max_ppm: 100 ppm, walk: { every: 300 us, step: 20 ppm, max: 200 ppm } }
+  clock: { min_ppm: 50 ppm, max_ppm: 100 ppm, walk: { every: 310 us, step: 20 ppm, max: 200 ppm } }
   devices:
     - { name: a,  kind: end_system }
     - { name: b,  kind: end_system }

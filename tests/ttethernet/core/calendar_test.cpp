@@ -123,6 +123,35 @@ TEST(Calendar, AProcessSchedulingForNowGetsItInTheSameInstant) {
     EXPECT_EQ(p.log, want);
 }
 
+// Running ahead: entries before the kernel's next activity are served in the same kernel
+// activation (now_ps() is each entry's instant); an external entry, the next activity of a
+// SystemC process and the run-ahead limit each stop it.
+TEST(Calendar, RunsAheadOnlyUpToTheKernelsNextActivityAndNeverThroughExternalEntries) {
+    probes p(6);
+    std::vector<ps_t> kernel_time;   // the kernel's time at each firing
+    p.on_fire = [&](int) { kernel_time.push_back(kernel_now_ps()); };
+    p[3].set_external(true);
+    script s("s");
+    s.steps.push_back({0, [&] {
+                           p[0].notify_at(100);
+                           p[1].notify_at(200);
+                           p[2].notify_at(300);   // after the script's activity at 250
+                           p[3].notify_at(400);   // external
+                           p[4].notify_at(500);
+                           p[5].notify_at(1200);  // beyond the limit
+                       }});
+    s.steps.push_back({250, [] {}});
+    calendar::current().run_ahead_until(1000);
+    sc_core::sc_start(to_sc(2000));
+    const std::vector<fired> want = {{0, 100}, {1, 200}, {2, 300}, {3, 400}, {4, 500}, {5, 1200}};
+    EXPECT_EQ(p.log, want);
+    // At 100: 0, then 1 ahead (the script's 250 is the next activity, so 2 waits). At 300:
+    // 2; 3 is external, so it waits for the kernel at 400, where 4 follows ahead; 5 lies
+    // beyond the limit and waits for the kernel at 1200.
+    const std::vector<ps_t> want_kernel = {100, 100, 300, 400, 400, 1200};
+    EXPECT_EQ(kernel_time, want_kernel);
+}
+
 // Random operations against a naive model: every firing must be the pending entry with the
 // smallest (time, scheduling order), at its time; nothing may fire twice or be lost.
 TEST(Calendar, RandomOperationsMatchANaiveModel) {
