@@ -241,12 +241,15 @@ void latency_stats::print_summary(std::ostream& out) const {
     }
     out << "Latency per flow (first bit at the source -> delivery at the destination):\n";
     if (flows_.empty()) out << "  no deliveries\n";
+    // Widths once, not per row: a thousand-end-system run has ~10^4 flows.
+    const std::size_t w_cls = widest(cls), w_vl = widest(vl), w_path = widest(path), w_n = widest(n),
+                      w_mn = widest(mn), w_mean = widest(mean), w_mx = widest(mx), w_jit = widest(jit),
+                      w_sd = widest(sd);
     for (std::size_t i = 0; i < cls.size(); ++i) {
-        out << "  " << pad_right(cls[i], widest(cls)) << " VL " << pad_left(vl[i], widest(vl)) << " "
-            << pad_right(path[i], widest(path)) << " n=" << pad_left(n[i], widest(n))
-            << " min=" << pad_left(mn[i], widest(mn)) << " us mean=" << pad_left(mean[i], widest(mean))
-            << " us max=" << pad_left(mx[i], widest(mx)) << " us jitter=" << pad_left(jit[i], widest(jit))
-            << " us stddev=" << pad_left(sd[i], widest(sd)) << " us\n";
+        out << "  " << pad_right(cls[i], w_cls) << " VL " << pad_left(vl[i], w_vl) << " "
+            << pad_right(path[i], w_path) << " n=" << pad_left(n[i], w_n) << " min=" << pad_left(mn[i], w_mn)
+            << " us mean=" << pad_left(mean[i], w_mean) << " us max=" << pad_left(mx[i], w_mx)
+            << " us jitter=" << pad_left(jit[i], w_jit) << " us stddev=" << pad_left(sd[i], w_sd) << " us\n";
     }
 
     char line[128];
@@ -274,9 +277,10 @@ void latency_stats::print_summary(std::ostream& out) const {
         dev.push_back(device_name(std::get<2>(key)));
         count.push_back(std::to_string(c));
     }
+    const std::size_t w_dcls = widest(dcls), w_reason = widest(reason), w_dev = widest(dev), w_count = widest(count);
     for (std::size_t i = 0; i < dcls.size(); ++i)
-        out << "  " << pad_right(dcls[i], widest(dcls)) << " " << pad_right(reason[i], widest(reason)) << " at "
-            << pad_right(dev[i] + ":", widest(dev) + 1) << " " << pad_left(count[i], widest(count)) << "\n";
+        out << "  " << pad_right(dcls[i], w_dcls) << " " << pad_right(reason[i], w_reason) << " at "
+            << pad_right(dev[i] + ":", w_dev + 1) << " " << pad_left(count[i], w_count) << "\n";
 }
 
 void latency_stats::write_csv(const std::string& path) const {

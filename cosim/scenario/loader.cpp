@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <tuple>
+#include <unordered_map>
 
 #include "cosim/components/component.h"
 #include "cosim/scenario/input_check.h"
@@ -161,6 +162,15 @@ class scenario_reader {
     }
     const link_config* link_between(const std::string& a, const std::string& b) const;
     std::vector<std::string> neighbours(const std::string& name) const;
+    // Per device, its links in file order (peer, index into links); rebuilt when the number
+    // of links has changed. Paths of thousands of VLs over a thousand links ask often.
+    struct adjacent {
+        std::string peer;
+        std::size_t link;
+    };
+    const std::vector<adjacent>& adjacency(const std::string& name) const;
+    mutable std::unordered_map<std::string, std::vector<adjacent>> adjacency_;
+    mutable std::size_t adjacency_links_ = std::numeric_limits<std::size_t>::max();
     bool has_link(const std::string& name) const { return !neighbours(name).empty(); }
     // Shortest path over links (BFS in file order); only switches forward.
     std::optional<std::vector<std::string>> shortest_path(const std::string& from, const std::string& to) const;
@@ -464,18 +474,30 @@ void scenario_reader::read_software_latency(const located& at, software_latency&
 
 // ---------------------------------------------------------------- links
 
+const std::vector<scenario_reader::adjacent>& scenario_reader::adjacency(const std::string& name) const {
+    const auto& links = s_.network.links;
+    if (adjacency_links_ != links.size()) {
+        adjacency_.clear();
+        for (std::size_t i = 0; i < links.size(); ++i) {
+            adjacency_[links[i].a].push_back({links[i].b, i});
+            if (links[i].b != links[i].a) adjacency_[links[i].b].push_back({links[i].a, i});
+        }
+        adjacency_links_ = links.size();
+    }
+    static const std::vector<adjacent> none;
+    const auto it = adjacency_.find(name);
+    return it == adjacency_.end() ? none : it->second;
+}
+
 const link_config* scenario_reader::link_between(const std::string& a, const std::string& b) const {
-    for (const link_config& l : s_.network.links)
-        if ((l.a == a && l.b == b) || (l.a == b && l.b == a)) return &l;
+    for (const adjacent& x : adjacency(a))
+        if (x.peer == b) return &s_.network.links[x.link];
     return nullptr;
 }
 
 std::vector<std::string> scenario_reader::neighbours(const std::string& name) const {
     std::vector<std::string> out;
-    for (const link_config& l : s_.network.links) {
-        if (l.a == name) out.push_back(l.b);
-        else if (l.b == name) out.push_back(l.a);
-    }
+    for (const adjacent& x : adjacency(name)) out.push_back(x.peer);
     return out;
 }
 

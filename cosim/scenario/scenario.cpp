@@ -12,9 +12,25 @@ const device_config* scenario::find_device(const std::string& n) const {
 }
 
 int scenario::device_index(const std::string& n) const {
-    for (std::size_t i = 0; i < network.devices.size(); ++i)
-        if (network.devices[i].name == n) return static_cast<int>(i);
-    return -1;
+    const auto fresh = [&](int i) {
+        return i >= 0 && static_cast<std::size_t>(i) < network.devices.size() &&
+               network.devices[static_cast<std::size_t>(i)].name == n;
+    };
+    if (device_names_.size() == network.devices.size()) {
+        const auto it = device_names_.find(n);
+        if (it != device_names_.end() && fresh(it->second)) return it->second;
+    }
+    // Missing or stale: rebuild (the first of duplicate names wins, as a linear search would).
+    device_names_.clear();
+    for (std::size_t i = network.devices.size(); i-- > 0;) device_names_[network.devices[i].name] = static_cast<int>(i);
+    if (device_names_.size() != network.devices.size()) {
+        // Duplicate names (a file the loader is about to reject): search linearly.
+        for (std::size_t i = 0; i < network.devices.size(); ++i)
+            if (network.devices[i].name == n) return static_cast<int>(i);
+        return -1;
+    }
+    const auto it = device_names_.find(n);
+    return it == device_names_.end() ? -1 : it->second;
 }
 
 std::string fault_config::describe() const {

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ttethernet/core/frame.h"
@@ -300,6 +301,11 @@ struct scenario {
 
     const device_config* find_device(const std::string& n) const;
     int device_index(const std::string& n) const;   // -1 if unknown
+
+  private:
+    // Name -> index of network.devices, rebuilt when a look-up finds it stale (the loader
+    // and the bench edit the list): elaborating 1000 devices asks for names ~10^4 times.
+    mutable std::unordered_map<std::string, int> device_names_;
 };
 
 } // namespace tte::cosim
