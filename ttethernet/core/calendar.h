@@ -57,6 +57,8 @@ class calendar : public sc_core::sc_module {
     void reschedule(std::uint32_t id, ps_t at);
     void cancel(std::uint32_t id);
     bool pending(std::uint32_t id) const { return pos_[id] != npos; }
+    // True while a callback of this calendar runs.
+    bool in_callback() const { return running_; }
     ps_t due(std::uint32_t id) const { return pending(id) ? heap_[pos_[id]].at : -1; }
 
     // Callbacks run since the start (model events, for the cost accounting).
@@ -124,6 +126,8 @@ class timer {
     void cancel() { cal_->cancel(id_); }
     bool pending() const { return cal_->pending(id_); }
     ps_t due() const { return cal_->due(id_); }
+    // True while any callback of the calendar runs (this one's or another's).
+    bool in_callback() const { return cal_->in_callback(); }
 
   private:
     calendar* cal_;

@@ -11,7 +11,9 @@ namespace tte {
 tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                        const std::vector<port_spec>& ports, bool end_system)
     : sc_core::sc_module(name), clock_(clock), index_(index), end_system_(end_system), pool_(pool),
-      action_due_(this, [](void* self) { static_cast<tte_device*>(self)->serve_actions(); }) {
+      action_due_(this, [](void* self) { static_cast<tte_device*>(self)->serve_actions(); }),
+      clock_news_(this, [](void* self) { static_cast<tte_device*>(self)->tell_clock_listeners(); }) {
+    clock_news_.set_external(true);
     for (const port_spec& p : ports) {
         const port_id id{index_, static_cast<std::uint16_t>(ports_.size())};
         ports_.push_back(
@@ -266,9 +268,16 @@ void tte_device::step_clock(ps_t delta, const char* why) {
 }
 
 void tte_device::clock_changed() {
-    // Listeners exist only on devices whose actions are external, so this never runs ahead
-    // of the kernel (a listener re-arms SystemC events relative to the kernel's time).
-    assert(clock_listeners_.empty() || detail::network_now < 0);
+    if (clock_listeners_.empty()) return;
+    // Inside a calendar callback (perhaps ahead of the kernel): announce it at this instant
+    // through the external entry. Otherwise (a fault injected by a SystemC process): now.
+    if (clock_news_.in_callback()) clock_news_.notify_at(now_ps());
+    else tell_clock_listeners();
+}
+
+void tte_device::tell_clock_listeners() {
+    // A listener re-arms SystemC events relative to the kernel's time: never ahead of it.
+    assert(detail::network_now < 0);
     for (const auto& f : clock_listeners_) f();
 }
 

@@ -68,13 +68,11 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void set_power_on(ps_t sim_time) { power_on_at_ = sim_time; }
     void set_mac(const mac_address& m) { mac_ = m; }
     // Called after every change of this device's clock (a synchronisation step, a drift-walk
-    // step), e.g. to re-arm a PE that runs on it (rtos::rtos::clock_changed). The listener
-    // acts on SystemC processes, so from now on the device's actions (where its clock
-    // changes) run at the kernel's time, never ahead of it (calendar.h).
-    void add_clock_listener(std::function<void()> f) {
-        clock_listeners_.push_back(std::move(f));
-        action_due_.set_external(true);
-    }
+    // step), e.g. to re-arm a PE that runs on it (rtos::rtos::clock_changed), at the
+    // instant of the change. Listeners act on SystemC processes: a change made by a calendar
+    // callback is announced by an external calendar entry at the same instant (so at the
+    // kernel's time, calendar.h), right after the callbacks already due then.
+    void add_clock_listener(std::function<void()> f) { clock_listeners_.push_back(std::move(f)); }
 
     // --- faults and power (called at their simulation instants) ---
     // A power-on after a failure (a restart) starts the role again from its power-on state.
@@ -162,6 +160,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void state_changed(sync_state from, sync_state to, const char* reason) override;
 
     void clock_changed();
+    void tell_clock_listeners();
 
     std::vector<std::function<void()>> clock_listeners_;
     std::uint16_t index_;
@@ -175,6 +174,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t seq_ = 0;
     std::uint64_t epoch_ = 0;
     timer action_due_;
+    timer clock_news_;   // external: tells the clock listeners
     ps_t armed_local_ = -1;
     std::uint64_t activations_ = 0;
 
