@@ -20,8 +20,8 @@
 // including) H in the same activation, with now_ps() giving each entry's instant, instead
 // of returning to the kernel for every instant. It stops at the first entry marked
 // `external` (its callback may touch a SystemC process: a device telling the processing
-// element that follows its clock of a change) and at the limit set by run_ahead_until() (the end of the current
-// sc_start; no limit set: no running ahead). Since nothing observable happens between two
+// element that follows its clock of a change) and at the limit set by run_ahead_until()
+// (the end of the current sc_start; no limit set: no running ahead). Since nothing observable happens between two
 // kernel activities, the order of every callback, and so every output, is the same as
 // without running ahead; only the kernel's delta-cycle count drops.
 #include <cstdint>
