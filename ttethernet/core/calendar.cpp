@@ -73,15 +73,27 @@ void calendar::remove_at(std::size_t i) {
         sift_down(i);
 }
 
+void calendar::move_to(std::size_t i, ps_t at) {
+    heap_[i].at = at;
+    heap_[i].seq = seq_++;
+    if (i > 0 && before(heap_[i], heap_[(i - 1) / arity]))
+        sift_up(i);
+    else
+        sift_down(i);
+}
+
 void calendar::notify_at(std::uint32_t id, ps_t at) {
     const ps_t now = now_ps();
     if (at < now) at = now;
     const std::uint32_t p = pos_[id];
-    if (p != npos) {
+    if (id == firing_) {
+        // Re-armed by its own callback: its fired entry, still in the heap, takes the new
+        // instant (one sift instead of a removal and an insertion).
+        firing_ = npos;
+        move_to(p, at);
+    } else if (p != npos) {
         if (heap_[p].at <= at) return;   // due earlier already
-        heap_[p].at = at;
-        heap_[p].seq = seq_++;
-        sift_up(p);
+        move_to(p, at);
     } else {
         heap_.push_back({at, seq_++, id});
         pos_[id] = static_cast<std::uint32_t>(heap_.size() - 1);
@@ -91,11 +103,16 @@ void calendar::notify_at(std::uint32_t id, ps_t at) {
 }
 
 void calendar::reschedule(std::uint32_t id, ps_t at) {
-    if (pos_[id] != npos) remove_at(pos_[id]);
+    if (id != firing_ && pos_[id] != npos) {
+        move_to(pos_[id], at < now_ps() ? now_ps() : at);
+        arm();
+        return;
+    }
     notify_at(id, at);
 }
 
 void calendar::cancel(std::uint32_t id) {
+    if (id == firing_) firing_ = npos;
     if (pos_[id] != npos) remove_at(pos_[id]);
     // The kernel event may stay armed for the cancelled instant: run() then finds nothing
     // due and arms the next one.
@@ -110,11 +127,17 @@ void calendar::arm() {
 }
 
 void calendar::fire_head() {
+    // The entry stays in the heap while its callback runs (it cannot move: every entry made
+    // meanwhile is due later); most callbacks re-arm their own timer, which then reuses it.
     const std::uint32_t id = heap_.front().id;
-    remove_at(0);
+    firing_ = id;
     ++fired_;
     const target t = targets_[id];   // a copy: the callback may add timers
     t.fn(t.owner);
+    if (firing_ == id) {   // not re-armed or cancelled
+        firing_ = npos;
+        remove_at(pos_[id]);
+    }
 }
 
 void calendar::run() {

@@ -56,7 +56,7 @@ class calendar : public sc_core::sc_module {
     // Wake `id` at `at`, replacing a pending wake-up.
     void reschedule(std::uint32_t id, ps_t at);
     void cancel(std::uint32_t id);
-    bool pending(std::uint32_t id) const { return pos_[id] != npos; }
+    bool pending(std::uint32_t id) const { return pos_[id] != npos && id != firing_; }
     // True while a callback of this calendar runs.
     bool in_callback() const { return running_; }
     ps_t due(std::uint32_t id) const { return pending(id) ? heap_[pos_[id]].at : -1; }
@@ -93,6 +93,7 @@ class calendar : public sc_core::sc_module {
     void sift_up(std::size_t i);
     void sift_down(std::size_t i);
     void remove_at(std::size_t i);
+    void move_to(std::size_t i, ps_t at);   // a new instant (and order) for entry i
     void arm();
     void run();
     void fire_head();
@@ -104,6 +105,7 @@ class calendar : public sc_core::sc_module {
     static constexpr ps_t never = std::numeric_limits<ps_t>::max();
     ps_t armed_at_ = never;              // the kernel event's pending time
     bool running_ = false;
+    std::uint32_t firing_ = npos;        // the timer whose callback runs, its entry still in the heap
     ps_t ahead_limit_ = -1;
     sc_core::sc_event wake_;
     std::uint64_t fired_ = 0;
