@@ -66,6 +66,26 @@ void calendar::remove_at(std::size_t i) {
     const key last = heap_.back();
     heap_.pop_back();
     if (i == heap_.size()) return;
+    if (i == 0) {
+        // The head (most removals): the last entry, due late, would sink to the bottom
+        // comparing at every level. Move the hole down along the earliest children instead
+        // (no comparison with it), then let it rise from there, usually not at all (Floyd).
+        std::size_t hole = 0;
+        const std::size_t n = heap_.size();
+        for (;;) {
+            const std::size_t first = arity * hole + 1;
+            if (first >= n) break;
+            const std::size_t end = first + arity < n ? first + arity : n;
+            std::size_t child = first;
+            for (std::size_t c = first + 1; c < end; ++c)
+                if (before(heap_[c], heap_[child])) child = c;
+            place(hole, heap_[child]);
+            hole = child;
+        }
+        place(hole, last);
+        sift_up(hole);
+        return;
+    }
     place(i, last);
     if (i > 0 && before(last, heap_[(i - 1) / arity]))
         sift_up(i);
