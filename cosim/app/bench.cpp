@@ -99,6 +99,7 @@ struct run_result {
     long load_peak_rss_kib = 0;                 // peak while loading (yaml-cpp tree), before the reset
     bool peak_reset = false;                    // peak_rss_kib excludes loading
     std::uint64_t delta_cycles = 0, activations = 0, frame_hops = 0, pcap_bytes = 0;
+    std::uint64_t calendar_events = 0, events_ahead = 0;   // the network calendar's
     std::uint64_t end_systems = 0, devices = 0;
 
     double sim_per_wall() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
@@ -350,6 +351,8 @@ int run_case_child(std::FILE* out, const std::string& file, ps_t duration, const
     for (const auto& d : sc.network.devices) end_systems += d.kind == cosim::device_kind::end_system;
     std::fprintf(out, "simulated_s %.12g\nwall_s %.9g\ncpu_s %.9g\nsetup_wall_s %.9g\nsetup_cpu_s %.9g\n",
                  static_cast<double>(rep.simulated) / ps_per_s, wall2 - wall1, cpu2 - cpu1, wall1 - wall0, cpu1 - cpu0);
+    std::fprintf(out, "calendar_events %llu\nevents_ahead %llu\n", static_cast<unsigned long long>(rep.calendar_events),
+                 static_cast<unsigned long long>(rep.events_ahead));
     std::fprintf(out, "delta_cycles %llu\nactivations %llu\nframe_hops %llu\nend_systems %llu\ndevices %llu\n",
                  static_cast<unsigned long long>(rep.delta_cycles), static_cast<unsigned long long>(rep.activations),
                  static_cast<unsigned long long>(rep.frame_hops), static_cast<unsigned long long>(end_systems),
@@ -392,7 +395,7 @@ void print_table(const bench_results& b, std::ostream& out) {
         << " s wall)\n";
     out << "Baseline peak RSS of a forked child: " << b.baseline_rss_kib << " KiB (subtracted for bytes/ES)\n\n";
     const std::vector<std::string> head = {"case", "traces", "sim s", "wall s", "CPU s", "sim s/wall s", "delta cycles",
-                                           "activations", "frame-hops", "hops/CPU s", "x ref", "ns/hop", "peak RSS MiB",
+                                           "activations", "cal. events", "frame-hops", "hops/CPU s", "x ref", "ns/hop", "peak RSS MiB",
                                            "bytes/ES"};
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : b.runs) {
@@ -402,7 +405,8 @@ void print_table(const bench_results& b, std::ostream& out) {
         }
         rows.push_back({r.case_name, to_string(r.mode), fixed(r.simulated_s, 3), fixed(r.wall_s, 3), fixed(r.cpu_s, 3),
                         fixed(r.sim_per_wall(), 1), compact(static_cast<double>(r.delta_cycles)),
-                        compact(static_cast<double>(r.activations)), compact(static_cast<double>(r.frame_hops)),
+                        compact(static_cast<double>(r.activations)), compact(static_cast<double>(r.calendar_events)),
+                        compact(static_cast<double>(r.frame_hops)),
                         compact(r.hops_per_cpu_s()), fixed(b.ratio(r), 3), fixed(r.cpu_ns_per_hop(), 0),
                         fixed(static_cast<double>(r.peak_rss_kib) / 1024, 1),
                         r.end_systems ? compact(b.bytes_per_es(r)) : "-"});
@@ -493,7 +497,8 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"cpu_s\": " << json_number(r.cpu_s) << ", \"setup_wall_s\": " << json_number(r.setup_wall_s)
             << ", \"setup_cpu_s\": " << json_number(r.setup_cpu_s) << ", \"child_cpu_s\": " << json_number(r.child_cpu_s)
             << ", \"simulated_s_per_wall_s\": " << json_number(r.sim_per_wall()) << ", \"delta_cycles\": " << r.delta_cycles
-            << ", \"activations\": " << r.activations << ", \"frame_hops\": " << r.frame_hops
+            << ", \"activations\": " << r.activations << ", \"calendar_events\": " << r.calendar_events
+            << ", \"events_ahead_of_kernel\": " << r.events_ahead << ", \"frame_hops\": " << r.frame_hops
             << ", \"frame_hops_per_cpu_s\": " << json_number(r.hops_per_cpu_s())
             << ", \"ratio_to_reference\": " << json_number(b.ratio(r)) << ", \"cpu_ns_per_frame_hop\": "
             << json_number(r.cpu_ns_per_hop()) << ", \"peak_rss_kib\": " << r.peak_rss_kib
@@ -556,10 +561,11 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "Measures how fast the simulator runs on this machine. First the reference: the bare SystemC\n"
                      "kernel's rate of timed notifications of one sc_event from an SC_METHOD. Then every case twice,\n"
                      "with traces off and with a pcap capture on every port, each in a child process of its own.\n"
-                     "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles\n"
-                     "and process activations, frame-hops = frames crossing one link, frame-hops per CPU second and\n"
-                     "its ratio to the reference, peak RSS, bytes per end system) and whether the performance\n"
-                     "targets are met; writes DIR/bench.json (the same figures), DIR/bench.txt (the table) and the\n"
+                     "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles,\n"
+                     "process activations and network calendar events, frame-hops = frames crossing one link,\n"
+                     "frame-hops per CPU second and its ratio to the reference, peak RSS, bytes per end system) and\n"
+                     "whether the performance targets are met; writes DIR/bench.json (the same figures),\n"
+                     "DIR/bench.txt (the table) and the\n"
                      "generated scale scenarios under DIR/scenarios/ (run one with 'ttesim run').\n\n"
                      "A missed target is reported, not an error. Exit code 0 every run completed, 1 a run failed,\n"
                      "2 bad usage (e.g. an unknown case). A full run takes about a minute; --quick a few seconds.\n\n"
@@ -715,6 +721,8 @@ int cmd_bench(const std::vector<std::string>& args) {
             r.peak_reset = count(o, "peak_reset") == 1;
             r.delta_cycles = count(o, "delta_cycles");
             r.activations = count(o, "activations");
+            r.calendar_events = count(o, "calendar_events");
+            r.events_ahead = count(o, "events_ahead");
             r.frame_hops = count(o, "frame_hops");
             r.end_systems = count(o, "end_systems");
             r.devices = count(o, "devices");

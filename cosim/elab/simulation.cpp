@@ -142,6 +142,8 @@ run_report simulation::run(std::ostream& log) {
     slice = std::max<ps_t>(std::min<ps_t>(slice, ps_per_s), ps_per_ms);
     ps_t t = 0;
     const std::uint64_t delta0 = sc_core::sc_delta_count();
+    const calendar* cal0 = calendar::find();
+    const std::uint64_t fired0 = cal0 ? cal0->fired() : 0, ahead0 = cal0 ? cal0->served_ahead() : 0;
     constexpr double progress_after_s = 2.0;
     bool shown_progress = false;
     while (t < duration && !stop_requested) {
@@ -165,6 +167,10 @@ run_report simulation::run(std::ostream& log) {
     r.cpu_seconds = cpu_now() - cpu0;
     r.activations = top_->activations();
     r.delta_cycles = sc_core::sc_delta_count() - delta0;
+    if (const calendar* cal = calendar::find()) {
+        r.calendar_events = cal->fired() - fired0;
+        r.events_ahead = cal->served_ahead() - ahead0;
+    }
     r.frame_hops = top_->frame_hops();
     if (physical_layer* plant = top_->plant()) plant->finish();
     for (auto& p : pcaps_) p->close();
@@ -202,7 +208,8 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
         out << " (" << std::setprecision(1) << static_cast<double>(r.simulated) / ps_per_s / r.wall_seconds
             << " simulated s per wall s)";
     out << "\n";
-    out << "kernel: " << r.delta_cycles << " delta cycles, " << r.activations << " process activations";
+    out << "kernel: " << r.delta_cycles << " delta cycles, " << r.activations << " process activations, "
+        << r.calendar_events << " calendar events (" << r.events_ahead << " ahead of the kernel)";
     if (r.simulated > 0) {
         const double sim_s = static_cast<double>(r.simulated) / ps_per_s;
         out << "; " << std::setprecision(0) << static_cast<double>(r.activations) / sim_s << " activations and "

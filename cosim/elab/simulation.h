@@ -41,6 +41,8 @@ struct run_report {
     double cpu_seconds = 0;
     std::uint64_t activations = 0;   // process activations of the network model
     std::uint64_t delta_cycles = 0;  // kernel delta cycles
+    std::uint64_t calendar_events = 0;   // network calendar entries served (ttethernet/core/calendar.h)
+    std::uint64_t events_ahead = 0;      // of those, served ahead of the kernel
     std::uint64_t frame_hops = 0;    // frame transmissions (one frame over one link)
 };
 

@@ -95,6 +95,19 @@ std::uint64_t delta_cycles(const std::string& path) {
     return 0;
 }
 
+// "..., N calendar events (M ahead of the kernel)" of the kernel line: (N, M).
+std::pair<std::uint64_t, std::uint64_t> calendar_counts(const std::string& path) {
+    for (const std::string& line : split(read_file(path), '\n')) {
+        if (line.rfind("kernel: ", 0) != 0) continue;
+        const std::size_t events = line.find(" calendar events (");
+        if (events == std::string::npos) return {0, 0};
+        const std::size_t start = line.rfind(' ', events - 1) + 1;
+        return {std::stoull(line.substr(start, events - start)),
+                std::stoull(line.substr(events + std::string(" calendar events (").size()))};
+    }
+    return {0, 0};
+}
+
 // Running ahead (ttethernet/core/calendar.h) serves network events between two kernel
 // activities without returning to the kernel; it must change no output. Checked on a
 // co-simulation (RTOS nodes on synchronised clocks, plant, sensors: SystemC processes
@@ -138,6 +151,13 @@ TEST(determinism, running_ahead_changes_no_output) {
         const std::uint64_t d_ahead = delta_cycles(ahead + "/run.txt"), d_plain = delta_cycles(plain + "/run.txt");
         EXPECT_GT(d_plain, 0u) << c.name;
         EXPECT_LT(d_ahead, d_plain * 3 / 4) << c.name << ": running ahead saved few kernel delta cycles";
+        // The same calendar events either way; only where they were served differs.
+        const auto [events_ahead_mode, served_ahead] = calendar_counts(ahead + "/run.txt");
+        const auto [events_plain_mode, served_ahead_plain] = calendar_counts(plain + "/run.txt");
+        EXPECT_GT(events_plain_mode, 0u) << c.name;
+        EXPECT_EQ(events_ahead_mode, events_plain_mode) << c.name;
+        EXPECT_GT(served_ahead, events_ahead_mode / 2) << c.name;
+        EXPECT_EQ(served_ahead_plain, 0u) << c.name;
     }
 }
 
