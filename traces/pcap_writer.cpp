@@ -67,11 +67,10 @@ fcs_cache& shared_fcs_cache() {
 // frame taken from the cache.
 std::size_t encode_for_capture(const frame& f, std::uint8_t* out, std::size_t limit) {
     const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
-    // Whole frames beyond the minimum: everything but the FCS (encode_frame_prefix writes all
-    // of it when asked for n - 4 bytes of at least 64), then the FCS, least significant byte
-    // first as on the wire. Shorter frames and snapped records keep the plain path.
-    if (limit < n || n - fcs_bytes < min_frame_bytes) return encode_frame_prefix(f, out, limit);
-    encode_frame_prefix(f, out, n - fcs_bytes);
+    // Whole frames: everything but the FCS, then the FCS, least significant byte first as on
+    // the wire. Snapped records (the FCS is cut off) keep the plain path.
+    if (limit < n) return encode_frame_prefix(f, out, limit);
+    encode_frame_without_fcs(f, out);
     const std::uint32_t fcs = shared_fcs_cache().fcs_of(f, out, n - fcs_bytes);
     for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
     return n;

@@ -223,5 +223,22 @@ TEST(frame_codec, prefix_encoding_equals_the_start_of_the_full_frame) {
     }
 }
 
+// Minimum-size frames (padded), a PCF and a full-size frame: every byte as encode_frame
+// writes it but the FCS, which stays zero.
+TEST(frame_codec, encoding_without_fcs_is_the_frame_with_a_zero_fcs) {
+    frame_pool pool;
+    for (std::uint16_t size : {std::uint16_t{40}, std::uint16_t{64}, std::uint16_t{67}, std::uint16_t{1518}}) {
+        auto f = test::be_frame(pool, 3, size, 5);
+        f->data_len = 20;
+        for (std::uint8_t i = 0; i < 20; ++i) f->data[i] = static_cast<std::uint8_t>(0x10 + i);
+        std::vector<std::uint8_t> full(max_frame_bytes), bare(max_frame_bytes, 0xee);
+        const std::size_t n = encode_frame(*f, full.data());
+        ASSERT_EQ(encode_frame_without_fcs(*f, bare.data()), n) << size;
+        EXPECT_TRUE(std::equal(full.begin(), full.begin() + static_cast<long>(n - 4), bare.begin())) << size;
+        for (std::size_t i = n - 4; i < n; ++i) EXPECT_EQ(bare[i], 0) << size << " byte " << i;
+        EXPECT_NE(crc32_ieee(full.data(), n - 4), 0u);
+    }
+}
+
 } // namespace
 } // namespace tte

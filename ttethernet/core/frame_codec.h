@@ -24,6 +24,9 @@ std::size_t encode_frame(const frame& f, std::uint8_t* out);
 // padding beyond the limit is not filled, and the FCS is computed only when the limit reaches
 // into it. Returns the frame's full length; out needs max_frame_bytes of capacity.
 std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit);
+// The whole frame as encode_frame writes it, but with the four FCS bytes left zero (for a
+// caller that has the FCS already, e.g. a capture's cache).
+std::size_t encode_frame_without_fcs(const frame& f, std::uint8_t* out);
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n);
 
