@@ -44,17 +44,22 @@ void calendar::sift_up(std::size_t i) {
     place(i, k);
 }
 
+std::size_t calendar::earliest_child(std::size_t i) const {
+    const std::size_t n = heap_.size();
+    const std::size_t first = arity * i + 1;
+    if (first >= n) return npos;
+    const std::size_t end = first + arity < n ? first + arity : n;
+    std::size_t child = first;
+    for (std::size_t c = first + 1; c < end; ++c)
+        if (before(heap_[c], heap_[child])) child = c;
+    return child;
+}
+
 void calendar::sift_down(std::size_t i) {
     const key k = heap_[i];
-    const std::size_t n = heap_.size();
     for (;;) {
-        const std::size_t first = arity * i + 1;
-        if (first >= n) break;
-        const std::size_t last = first + arity < n ? first + arity : n;
-        std::size_t child = first;
-        for (std::size_t c = first + 1; c < last; ++c)
-            if (before(heap_[c], heap_[child])) child = c;
-        if (!before(heap_[child], k)) break;
+        const std::size_t child = earliest_child(i);
+        if (child == npos || !before(heap_[child], k)) break;
         place(i, heap_[child]);
         i = child;
     }
@@ -71,14 +76,7 @@ void calendar::remove_at(std::size_t i) {
         // comparing at every level. Move the hole down along the earliest children instead
         // (no comparison with it), then let it rise from there, usually not at all (Floyd).
         std::size_t hole = 0;
-        const std::size_t n = heap_.size();
-        for (;;) {
-            const std::size_t first = arity * hole + 1;
-            if (first >= n) break;
-            const std::size_t end = first + arity < n ? first + arity : n;
-            std::size_t child = first;
-            for (std::size_t c = first + 1; c < end; ++c)
-                if (before(heap_[c], heap_[child])) child = c;
+        for (std::size_t child = earliest_child(hole); child != npos; child = earliest_child(hole)) {
             place(hole, heap_[child]);
             hole = child;
         }

@@ -90,6 +90,7 @@ class calendar : public sc_core::sc_module {
         heap_[i] = k;
         pos_[k.id] = static_cast<std::uint32_t>(i);
     }
+    std::size_t earliest_child(std::size_t i) const;   // npos for a leaf
     void sift_up(std::size_t i);
     void sift_down(std::size_t i);
     void remove_at(std::size_t i);
