@@ -141,13 +141,14 @@ TEST(determinism, running_ahead_changes_no_output) {
             EXPECT_FALSE(x.empty()) << c.name << "/" << name;
             EXPECT_TRUE(x == read_file(plain + "/" + name)) << c.name << "/" << name << " differs when running ahead";
         }
-        // run.txt: the same but for the kernel's delta cycles, which running ahead saves.
-        std::string a_txt, p_txt;
-        for (const std::string& line : split(run_txt_without_host_lines(ahead + "/run.txt"), '\n'))
-            if (line.rfind("kernel: ", 0) != 0) a_txt += line + "\n";
-        for (const std::string& line : split(run_txt_without_host_lines(plain + "/run.txt"), '\n'))
-            if (line.rfind("kernel: ", 0) != 0) p_txt += line + "\n";
-        EXPECT_EQ(a_txt, p_txt) << c.name;
+        // run.txt: the same but for the kernel line, whose delta cycles running ahead saves.
+        const auto without_kernel_line = [](const std::string& path) {
+            std::string kept;
+            for (const std::string& line : split(run_txt_without_host_lines(path), '\n'))
+                if (line.rfind("kernel: ", 0) != 0) kept += line + "\n";
+            return kept;
+        };
+        EXPECT_EQ(without_kernel_line(ahead + "/run.txt"), without_kernel_line(plain + "/run.txt")) << c.name;
         const std::uint64_t d_ahead = delta_cycles(ahead + "/run.txt"), d_plain = delta_cycles(plain + "/run.txt");
         EXPECT_GT(d_plain, 0u) << c.name;
         EXPECT_LT(d_ahead, d_plain * 3 / 4) << c.name << ": running ahead saved few kernel delta cycles";
