@@ -394,9 +394,9 @@ void print_table(const bench_results& b, std::ostream& out) {
         << " s CPU = " << compact(b.reference_rate()) << " events per CPU second (" << fixed(b.reference_wall_s, 3)
         << " s wall)\n";
     out << "Baseline peak RSS of a forked child: " << b.baseline_rss_kib << " KiB (subtracted for bytes/ES)\n\n";
-    const std::vector<std::string> head = {"case", "traces", "sim s", "wall s", "CPU s", "sim s/wall s", "delta cycles",
-                                           "activations", "cal. events", "frame-hops", "hops/CPU s", "x ref", "ns/hop", "peak RSS MiB",
-                                           "bytes/ES"};
+    const std::vector<std::string> head = {"case",        "traces",     "sim s",      "wall s",      "CPU s",
+                                           "sim s/wall s", "delta cycles", "activations", "cal. events", "frame-hops",
+                                           "hops/CPU s",  "x ref",      "ns/hop",     "peak RSS MiB", "bytes/ES"};
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : b.runs) {
         if (!r.ok) {
@@ -565,8 +565,8 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "process activations and network calendar events, frame-hops = frames crossing one link,\n"
                      "frame-hops per CPU second and its ratio to the reference, peak RSS, bytes per end system) and\n"
                      "whether the performance targets are met; writes DIR/bench.json (the same figures),\n"
-                     "DIR/bench.txt (the table) and the\n"
-                     "generated scale scenarios under DIR/scenarios/ (run one with 'ttesim run').\n\n"
+                     "DIR/bench.txt (the table) and the generated scale scenarios under DIR/scenarios/ (run one\n"
+                     "with 'ttesim run').\n\n"
                      "A missed target is reported, not an error. Exit code 0 every run completed, 1 a run failed,\n"
                      "2 bad usage (e.g. an unknown case). A full run takes about a minute; --quick a few seconds.\n\n"
                   << opts << "\nExamples:\n  ttesim bench --out out/bench\n  ttesim bench --quick --case star_sync scale_16\n";

@@ -85,7 +85,11 @@ void calendar::remove_at(std::size_t i) {
         return;
     }
     place(i, last);
-    if (i > 0 && before(last, heap_[(i - 1) / arity]))
+    restore(i);
+}
+
+void calendar::restore(std::size_t i) {
+    if (i > 0 && before(heap_[i], heap_[(i - 1) / arity]))
         sift_up(i);
     else
         sift_down(i);
@@ -94,10 +98,7 @@ void calendar::remove_at(std::size_t i) {
 void calendar::move_to(std::size_t i, ps_t at) {
     heap_[i].at = at;
     heap_[i].seq = seq_++;
-    if (i > 0 && before(heap_[i], heap_[(i - 1) / arity]))
-        sift_up(i);
-    else
-        sift_down(i);
+    restore(i);
 }
 
 void calendar::notify_at(std::uint32_t id, ps_t at) {
@@ -159,7 +160,6 @@ void calendar::fire_head() {
 }
 
 void calendar::run() {
-    ++activations_;
     armed_at_ = never;
     running_ = true;
     const ps_t now = kernel_now_ps();

@@ -63,8 +63,7 @@ class calendar : public sc_core::sc_module {
 
     // Callbacks run since the start (model events, for the cost accounting).
     std::uint64_t fired() const { return fired_; }
-    // Kernel activations of the calendar, and callbacks served ahead of the kernel.
-    std::uint64_t activations() const { return activations_; }
+    // Callbacks served ahead of the kernel.
     std::uint64_t served_ahead() const { return served_ahead_; }
 
   private:
@@ -95,6 +94,7 @@ class calendar : public sc_core::sc_module {
     void sift_down(std::size_t i);
     void remove_at(std::size_t i);
     void move_to(std::size_t i, ps_t at);   // a new instant (and order) for entry i
+    void restore(std::size_t i);            // entry i changed: sift it up or down
     void arm();
     void run();
     void fire_head();
@@ -110,7 +110,6 @@ class calendar : public sc_core::sc_module {
     ps_t ahead_limit_ = -1;
     sc_core::sc_event wake_;
     std::uint64_t fired_ = 0;
-    std::uint64_t activations_ = 0;
     std::uint64_t served_ahead_ = 0;
 };
 

@@ -50,7 +50,6 @@ struct switch_params {
 
 class tte_switch : public tte_device {
   public:
-    SC_HAS_PROCESS(tte_switch);
     tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                const std::vector<port_spec>& ports, const switch_params& p);
     void receive(std::uint16_t port, frame_ref f, ps_t first_bit, ps_t last_bit) override;
