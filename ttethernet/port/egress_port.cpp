@@ -61,14 +61,35 @@ int egress_port::add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t cap
     q.priority = priority;
     q.capacity = capacity;
     rc_.push_back(std::move(q));
+    rc_waiting_.resize((rc_.size() + 63) / 64, 0);
     return static_cast<int>(rc_.size() - 1);
+}
+
+void egress_port::rc_push(std::size_t queue, std::pair<std::uint64_t, frame_ref> e, bool front) {
+    rc_queue& q = rc_[queue];
+    if (q.fifo.empty()) {
+        rc_waiting_[queue / 64] |= std::uint64_t{1} << (queue % 64);
+        ++rc_waiting_count_;
+    }
+    if (front) q.fifo.push_front(std::move(e));
+    else q.fifo.push_back(std::move(e));
+}
+
+std::pair<std::uint64_t, frame_ref> egress_port::rc_pop(std::size_t queue) {
+    rc_queue& q = rc_[queue];
+    auto e = q.fifo.pop_front();
+    if (q.fifo.empty()) {
+        rc_waiting_[queue / 64] &= ~(std::uint64_t{1} << (queue % 64));
+        --rc_waiting_count_;
+    }
+    return e;
 }
 
 bool egress_port::enqueue_rc(int queue, frame_ref f) {
     if (down_) return true;
     rc_queue& q = rc_[static_cast<std::size_t>(queue)];
     if (q.fifo.size() >= q.capacity) return false;
-    q.fifo.push_back({arrivals_++, std::move(f)});
+    rc_push(static_cast<std::size_t>(queue), {arrivals_++, std::move(f)}, false);
     try_start();
     return true;
 }
@@ -82,10 +103,7 @@ bool egress_port::enqueue_be(frame_ref f) {
 }
 
 bool egress_port::has_pending() const {
-    if (!tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty()) return true;
-    for (const auto& q : rc_)
-        if (!q.fifo.empty()) return true;
-    return false;
+    return !tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty() || rc_waiting_count_ > 0;
 }
 
 void egress_port::arm(ps_t at) { wake_.notify_at(at); }   // an earlier pending wake-up stays
@@ -165,28 +183,30 @@ void egress_port::try_start() {
     }
     // RC: the eligible queue head with the best (priority, arrival order) that fits.
     int best = -1;
-    for (std::size_t i = 0; i < rc_.size(); ++i) {
-        const rc_queue& q = rc_[i];
-        if (q.fifo.empty()) continue;
-        const ps_t eligible = q.last_start == -never ? -never : q.last_start + q.bag;
-        if (eligible > now) {
-            wake = std::min(wake, eligible);
-            continue;
+    for (std::size_t w = 0; w < rc_waiting_.size(); ++w) {
+        for (std::uint64_t bits = rc_waiting_[w]; bits != 0; bits &= bits - 1) {
+            const std::size_t i = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
+            const rc_queue& q = rc_[i];
+            const ps_t eligible = q.last_start == -never ? -never : q.last_start + q.bag;
+            if (eligible > now) {
+                wake = std::min(wake, eligible);
+                continue;
+            }
+            if (!fits(q.fifo.front().second)) {
+                blocked = true;
+                continue;
+            }
+            if (best < 0) {
+                best = static_cast<int>(i);
+                continue;
+            }
+            const rc_queue& b = rc_[static_cast<std::size_t>(best)];
+            if (q.priority < b.priority || (q.priority == b.priority && q.fifo.front().first < b.fifo.front().first))
+                best = static_cast<int>(i);
         }
-        if (!fits(q.fifo.front().second)) {
-            blocked = true;
-            continue;
-        }
-        if (best < 0) {
-            best = static_cast<int>(i);
-            continue;
-        }
-        const rc_queue& b = rc_[static_cast<std::size_t>(best)];
-        if (q.priority < b.priority || (q.priority == b.priority && q.fifo.front().first < b.fifo.front().first))
-            best = static_cast<int>(i);
     }
     if (best >= 0) {
-        start(rc_[static_cast<std::size_t>(best)].fifo.pop_front().second, source::rc, best);
+        start(rc_pop(static_cast<std::size_t>(best)).second, source::rc, best);
         return;
     }
     if (!be_q_.empty()) {
@@ -213,9 +233,9 @@ void egress_port::shutdown() {
     drop_all(tt_q_);
     drop_all(pcf_q_);
     drop_all(be_q_);
-    for (auto& q : rc_)
-        while (!q.fifo.empty()) {
-            auto e = q.fifo.pop_front();
+    for (std::size_t i = 0; i < rc_.size(); ++i)
+        while (!rc_[i].fifo.empty()) {
+            auto e = rc_pop(i);
             if (observer_) observer_->on_drop(id_, *e.second, drop_reason::device_down, now_ps());
         }
 }
@@ -268,7 +288,7 @@ void egress_port::preempt(ps_t now) {
     case source::rc: {
         rc_queue& q = rc_[static_cast<std::size_t>(current_rc_)];
         q.last_start = q.last_start_before;
-        q.fifo.push_front({0, current_});
+        rc_push(static_cast<std::size_t>(current_rc_), {0, current_}, true);
         break;
     }
     case source::tt:

@@ -126,6 +126,13 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     ring<frame_ref> tt_q_;
     ring<frame_ref> pcf_q_;
     std::vector<rc_queue> rc_;
+    // Bit i set while rc_[i] holds a frame: arbitration visits only those queues, in index
+    // order as before (a port of a large switch carries many RC VLs, mostly idle ones, and
+    // each rc_queue is a cache line of its own).
+    std::vector<std::uint64_t> rc_waiting_;
+    std::uint32_t rc_waiting_count_ = 0;
+    void rc_push(std::size_t queue, std::pair<std::uint64_t, frame_ref> e, bool front);
+    std::pair<std::uint64_t, frame_ref> rc_pop(std::size_t queue);
     ring<frame_ref> be_q_;
     std::uint64_t arrivals_ = 0;
 

@@ -2,7 +2,9 @@
 // the switch egress, with an application that produces four times faster than its BAG.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "tests/support/bench.h"
 
@@ -73,6 +75,45 @@ TEST(rc_shaping, gaps_never_shrink_below_the_bag_when_best_effort_competes) {
     EXPECT_EQ(b.stats->dropped(traffic_class::rc, drop_reason::rc_policing), 0u);
     EXPECT_EQ(b.rec.delivered_to(static_cast<std::uint16_t>(b.device("b")), traffic_class::rc, 20).size(),
               from_sw.size());
+}
+
+// 70 RC VLs on one port (more queues than one 64-bit word of the port's waiting set).
+// VL 100 + k is produced at (70 - k) ns, so VL 169 comes first and VL 100 last; VLs 100..105
+// have priority 0, the rest priority 1. VL 169 starts on an idle port at once; every other
+// frame waits and leaves by (priority, arrival): 105, 104 .. 100, then 168, 167 .. 106,
+// back to back one 64 B slot apart: (64 + 8 preamble + 12 IFG) B x 80 ns = 6.72 us.
+TEST(rc_shaping, arbitration_over_many_queues_takes_priority_then_arrival) {
+    std::string s = R"(
+name: rc_many
+duration: 500 us
+network:
+  rate: 100 Mbit/s
+  devices:
+    - { name: a, kind: end_system }
+    - { name: sw, kind: switch }
+    - { name: b, kind: end_system }
+  links:
+    - { ends: [a, sw], delay: 100 ns }
+    - { ends: [sw, b], delay: 100 ns }
+  virtual_links:
+)";
+    for (int k = 0; k < 70; ++k)
+        s += "    - { id: " + std::to_string(100 + k) + ", class: RC, from: a, to: [b], bag: 1 ms, jitter: 0 s, size: 64 B, start: " +
+             std::to_string(70 - k) + " ns, priority: " + (k < 6 ? "0" : "1") + " }\n";
+    test::bench b(s);
+    b.run();
+    std::vector<test::recorder::tx> sent = b.rec.sent_by(static_cast<std::uint16_t>(b.device("a")), traffic_class::rc);
+    ASSERT_EQ(sent.size(), 70u);
+    std::sort(sent.begin(), sent.end(), [](const auto& x, const auto& y) { return x.first_bit < y.first_bit; });
+    std::vector<int> expected{169};
+    for (int vl = 105; vl >= 100; --vl) expected.push_back(vl);
+    for (int vl = 168; vl >= 106; --vl) expected.push_back(vl);
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+        EXPECT_EQ(sent[i].vl, expected[i]) << "frame " << i;
+        if (i > 0) {
+            EXPECT_EQ(sent[i].first_bit - sent[i - 1].first_bit, 6'720 * ps_per_ns) << "frame " << i;
+        }
+    }
 }
 
 } // namespace
