@@ -85,6 +85,10 @@ const char* to_string(trace_mode m) { return m == trace_mode::off ? "off" : "pca
 
 // ---------------------------------------------------------------------------- the results
 
+// With --repeat, a case whose first run took longer than this is not run again: its run is
+// long enough to average the machine's interference out, and a full bench stays short.
+constexpr double repeat_wall_limit_s = 20;
+
 struct run_result {
     std::string case_name;
     trace_mode mode = trace_mode::off;
@@ -101,6 +105,8 @@ struct run_result {
     std::uint64_t delta_cycles = 0, activations = 0, frame_hops = 0, pcap_bytes = 0;
     std::uint64_t calendar_events = 0, events_ahead = 0;   // the network calendar's
     std::uint64_t end_systems = 0, devices = 0;
+    // Every run of this case and mode (--repeat); the fields above are the fastest one's.
+    std::vector<double> cpu_samples, wall_samples;
 
     double sim_per_wall() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
     double hops_per_cpu_s() const { return cpu_s > 0 ? static_cast<double>(frame_hops) / cpu_s : 0; }
@@ -110,7 +116,9 @@ struct run_result {
 struct bench_results {
     bool quick = false;
     std::uint64_t reference_notifications = 0;
-    double reference_cpu_s = 0, reference_wall_s = 0;
+    double reference_cpu_s = 0, reference_wall_s = 0;   // the fastest of the reference runs
+    std::vector<double> reference_cpu_samples;
+    int repeat = 1;
     long baseline_rss_kib = 0;   // a forked child that does nothing: what every child starts with
     std::vector<run_result> runs;
 
@@ -392,7 +400,9 @@ void print_table(const bench_results& b, std::ostream& out) {
     out << "Reference: bare SystemC kernel, timed notifications of one sc_event from an SC_METHOD: "
         << compact(static_cast<double>(b.reference_notifications)) << " in " << fixed(b.reference_cpu_s, 3)
         << " s CPU = " << compact(b.reference_rate()) << " events per CPU second (" << fixed(b.reference_wall_s, 3)
-        << " s wall)\n";
+        << " s wall)";
+    if (b.reference_cpu_samples.size() > 1) out << ", the fastest of " << b.reference_cpu_samples.size() << " runs";
+    out << "\n";
     out << "Baseline peak RSS of a forked child: " << b.baseline_rss_kib << " KiB (subtracted for bytes/ES)\n\n";
     const std::vector<std::string> head = {"case",        "traces",     "sim s",      "wall s",      "CPU s",
                                            "sim s/wall s", "delta cycles", "activations", "cal. events", "frame-hops",
@@ -431,6 +441,10 @@ void print_table(const bench_results& b, std::ostream& out) {
            "bench.json as load_peak_rss_kib); bytes/ES: peak RSS above the baseline, per end system;\n"
            "hops/CPU s and x ref: frame-hops per CPU second, and that over the reference rate; pcap: one\n"
            "capture of every port of every device (the scenario's snap length).\n";
+    if (b.repeat > 1)
+        out << "Each row: the fastest (CPU) of " << b.repeat << " runs of the case (one when the first run took over "
+            << fixed(repeat_wall_limit_s, 0) << " s wall);\nthe other machines' load varies the time of a run: every "
+               "sample is in bench.json.\n";
 }
 
 struct target_outcome {
@@ -483,10 +497,16 @@ std::string json_number(double v) {
 void write_json(const bench_results& b, const std::vector<target_outcome>& ts, const std::string& path) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write " + path);
-    out << "{\n  \"quick\": " << (b.quick ? "true" : "false") << ",\n";
+    const auto samples = [](const std::vector<double>& v) {
+        std::string t = "[";
+        for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + json_number(v[i]);
+        return t + "]";
+    };
+    out << "{\n  \"quick\": " << (b.quick ? "true" : "false") << ",\n  \"repeat\": " << b.repeat << ",\n";
     out << "  \"reference\": {\"notifications\": " << b.reference_notifications
         << ", \"cpu_s\": " << json_number(b.reference_cpu_s) << ", \"wall_s\": " << json_number(b.reference_wall_s)
-        << ", \"events_per_cpu_s\": " << json_number(b.reference_rate()) << "},\n";
+        << ", \"events_per_cpu_s\": " << json_number(b.reference_rate())
+        << ", \"cpu_s_samples\": " << samples(b.reference_cpu_samples) << "},\n";
     out << "  \"baseline_rss_kib\": " << b.baseline_rss_kib << ",\n  \"runs\": [";
     const char* sep = "\n";
     for (const auto& r : b.runs) {
@@ -507,6 +527,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"peak_excludes_loading\": " << (r.peak_reset ? "true" : "false")
             << ", \"end_systems\": " << r.end_systems << ", \"devices\": " << r.devices
             << ", \"bytes_per_end_system\": " << json_number(b.bytes_per_es(r)) << ", \"pcap_bytes\": " << r.pcap_bytes
+            << ", \"cpu_s_samples\": " << samples(r.cpu_samples) << ", \"wall_s_samples\": " << samples(r.wall_samples)
             << "}";
         sep = ",\n";
     }
@@ -536,6 +557,52 @@ std::string find_source_root() {
 
 } // namespace
 
+// One run of a case in a child process of its own: its figures from the child's report.
+run_result run_case(const bench_case& c, const std::string& file, ps_t duration, trace_mode mode,
+                    const std::string& pcap_dir, bool keep_pcap) {
+    std::error_code ec;
+    if (mode == trace_mode::pcap) {
+        fs::remove_all(pcap_dir, ec);
+        fs::create_directories(pcap_dir, ec);
+    }
+    const child_outcome o =
+        run_in_child([&](std::FILE* f) { return run_case_child(f, file, duration, c.sets, mode, pcap_dir); });
+    run_result r;
+    r.case_name = c.name;
+    r.mode = mode;
+    r.ok = o.status == exit_ok && o.values.count("frame_hops");
+    if (!r.ok) r.error = "child exit status " + std::to_string(o.status);
+    r.simulated_s = number(o, "simulated_s");
+    r.wall_s = number(o, "wall_s");
+    r.cpu_s = number(o, "cpu_s");
+    r.setup_wall_s = number(o, "setup_wall_s");
+    r.setup_cpu_s = number(o, "setup_cpu_s");
+    r.child_cpu_s = o.cpu_s;
+    r.peak_rss_kib = o.max_rss_kib;
+    r.rss_loaded_kib = static_cast<long>(count(o, "rss_loaded_kib"));
+    r.rss_elaborated_kib = static_cast<long>(count(o, "rss_elaborated_kib"));
+    r.rss_end_kib = static_cast<long>(count(o, "rss_end_kib"));
+    r.load_peak_rss_kib = static_cast<long>(count(o, "load_peak_rss_kib"));
+    r.peak_reset = count(o, "peak_reset") == 1;
+    r.delta_cycles = count(o, "delta_cycles");
+    r.activations = count(o, "activations");
+    r.calendar_events = count(o, "calendar_events");
+    r.events_ahead = count(o, "events_ahead");
+    r.frame_hops = count(o, "frame_hops");
+    r.end_systems = count(o, "end_systems");
+    r.devices = count(o, "devices");
+    if (mode == trace_mode::pcap) {
+        r.pcap_bytes = directory_bytes(pcap_dir);
+        if (!keep_pcap) fs::remove_all(pcap_dir, ec);
+    }
+    return r;
+}
+
+// " (run 2 of 3)" in the progress lines when a case runs more than once.
+std::string of_runs(int k, int n) {
+    return n > 1 ? " (run " + std::to_string(k + 1) + " of " + std::to_string(n) + ")" : std::string();
+}
+
 int cmd_bench(const std::vector<std::string>& args) {
     po::options_description opts("Options of 'ttesim bench'");
     opts.add_options()
@@ -551,6 +618,8 @@ int cmd_bench(const std::vector<std::string>& args) {
          "override a scenario value in every run, as 'ttesim run --set' (repeatable)")
         ("duration,d", po::value<std::string>(), "simulate every case for this long instead, e.g. '200 ms' (profiling)")
         ("traces", po::value<std::string>()->default_value("both"), "which runs of each case: off, pcap or both")
+        ("repeat,r", po::value<int>(), "run the reference and every case N times and report the fastest run "
+         "(default 3, 1 with --quick; a case whose first run takes over 20 s runs once)")
         ("list", "list the cases and exit")
         ("keep-pcap", "keep the captures of the pcap runs under DIR/pcap/ (default: measured, then deleted)");
     po::variables_map vm;
@@ -561,6 +630,8 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "Measures how fast the simulator runs on this machine. First the reference: the bare SystemC\n"
                      "kernel's rate of timed notifications of one sc_event from an SC_METHOD. Then every case twice,\n"
                      "with traces off and with a pcap capture on every port, each in a child process of its own.\n"
+                     "Each is run --repeat times (default 3) and the fastest run reported: on a shared machine the\n"
+                     "same run can take twice as long a minute later. bench.json keeps every run's time.\n"
                      "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles,\n"
                      "process activations and network calendar events, frame-hops = frames crossing one link,\n"
                      "frame-hops per CPU second and its ratio to the reference, peak RSS, bytes per end system) and\n"
@@ -568,7 +639,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "DIR/bench.txt (the table) and the generated scale scenarios under DIR/scenarios/ (run one\n"
                      "with 'ttesim run').\n\n"
                      "A missed target is reported, not an error. Exit code 0 every run completed, 1 a run failed,\n"
-                     "2 bad usage (e.g. an unknown case). A full run takes about a minute; --quick a few seconds.\n\n"
+                     "2 bad usage (e.g. an unknown case). A full run takes about four minutes; --quick a few seconds.\n\n"
                   << opts << "\nExamples:\n  ttesim bench --out out/bench\n  ttesim bench --quick --case star_sync scale_16\n";
         return exit_ok;
     }
@@ -635,6 +706,14 @@ int cmd_bench(const std::vector<std::string>& args) {
         std::cerr << "ttesim bench: --traces must be off, pcap or both, got '" << traces << "'\n";
         return exit_bad_input;
     }
+    b.repeat = b.quick ? 1 : 3;
+    if (vm.count("repeat")) {
+        b.repeat = vm["repeat"].as<int>();
+        if (b.repeat < 1 || b.repeat > 100) {
+            std::cerr << "ttesim bench: --repeat must be 1..100, got " << b.repeat << "\n";
+            return exit_bad_input;
+        }
+    }
     const auto duration_of = [&](const bench_case& c) {
         return duration_override ? *duration_override : b.quick ? c.quick_duration : c.duration;
     };
@@ -669,69 +748,52 @@ int cmd_bench(const std::vector<std::string>& args) {
                              reset_peak_rss();
                              return exit_ok;
                          }).max_rss_kib;
-    // The reference, first: about a second of kernel work (a tenth with --quick).
-    std::cerr << "bench: reference (bare kernel)\n";
+    // The reference, first: about a second of kernel work (a tenth with --quick), the fastest
+    // of --repeat runs.
     const std::uint64_t notifications = b.quick ? 2'000'000 : 20'000'000;
-    const child_outcome ref = run_in_child([&](std::FILE* f) {
-        const cosim::kernel_reference_result r = cosim::run_kernel_reference(notifications);
-        std::fprintf(f, "notifications %llu\ncpu_s %.9g\nwall_s %.9g\n", static_cast<unsigned long long>(r.notifications),
-                     r.cpu_seconds, r.wall_seconds);
-        return exit_ok;
-    });
-    if (ref.status != exit_ok) {
-        std::cerr << "ttesim bench: the reference run failed (status " << ref.status << ")\n";
-        return exit_failure;
+    for (int k = 0; k < b.repeat; ++k) {
+        std::cerr << "bench: reference (bare kernel)" << of_runs(k, b.repeat) << "\n";
+        const child_outcome ref = run_in_child([&](std::FILE* f) {
+            const cosim::kernel_reference_result r = cosim::run_kernel_reference(notifications);
+            std::fprintf(f, "notifications %llu\ncpu_s %.9g\nwall_s %.9g\n", static_cast<unsigned long long>(r.notifications),
+                         r.cpu_seconds, r.wall_seconds);
+            return exit_ok;
+        });
+        if (ref.status != exit_ok) {
+            std::cerr << "ttesim bench: the reference run failed (status " << ref.status << ")\n";
+            return exit_failure;
+        }
+        const double cpu = number(ref, "cpu_s");
+        b.reference_cpu_samples.push_back(cpu);
+        if (k == 0 || cpu < b.reference_cpu_s) {
+            b.reference_notifications = count(ref, "notifications");
+            b.reference_cpu_s = cpu;
+            b.reference_wall_s = number(ref, "wall_s");
+        }
     }
-    b.reference_notifications = count(ref, "notifications");
-    b.reference_cpu_s = number(ref, "cpu_s");
-    b.reference_wall_s = number(ref, "wall_s");
 
     bool all_ok = true;
     for (const auto& c : cases) {
         const ps_t duration = duration_of(c);
         for (trace_mode mode : modes) {
-            std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
-                      << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
-                                       : std::string("the file's duration"))
-                      << "\n";
-            const std::string pcap_dir = out + "/pcap/" + c.name;
-            if (mode == trace_mode::pcap) {
-                fs::remove_all(pcap_dir, ec);
-                fs::create_directories(pcap_dir, ec);
+            run_result best;
+            std::vector<double> cpu_samples, wall_samples;
+            for (int k = 0; k < b.repeat; ++k) {
+                std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
+                          << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
+                                           : std::string("the file's duration"))
+                          << of_runs(k, b.repeat) << "\n";
+                const run_result r = run_case(c, files[c.name], duration, mode, out + "/pcap/" + c.name, keep_pcap);
+                cpu_samples.push_back(r.cpu_s);
+                wall_samples.push_back(r.wall_s);
+                // A failed run is the one reported; otherwise the fastest.
+                if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
+                if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
             }
-            const child_outcome o = run_in_child([&](std::FILE* f) {
-                return run_case_child(f, files[c.name], duration, c.sets, mode, pcap_dir);
-            });
-            run_result r;
-            r.case_name = c.name;
-            r.mode = mode;
-            r.ok = o.status == exit_ok && o.values.count("frame_hops");
-            if (!r.ok) r.error = "child exit status " + std::to_string(o.status);
-            r.simulated_s = number(o, "simulated_s");
-            r.wall_s = number(o, "wall_s");
-            r.cpu_s = number(o, "cpu_s");
-            r.setup_wall_s = number(o, "setup_wall_s");
-            r.setup_cpu_s = number(o, "setup_cpu_s");
-            r.child_cpu_s = o.cpu_s;
-            r.peak_rss_kib = o.max_rss_kib;
-            r.rss_loaded_kib = static_cast<long>(count(o, "rss_loaded_kib"));
-            r.rss_elaborated_kib = static_cast<long>(count(o, "rss_elaborated_kib"));
-            r.rss_end_kib = static_cast<long>(count(o, "rss_end_kib"));
-            r.load_peak_rss_kib = static_cast<long>(count(o, "load_peak_rss_kib"));
-            r.peak_reset = count(o, "peak_reset") == 1;
-            r.delta_cycles = count(o, "delta_cycles");
-            r.activations = count(o, "activations");
-            r.calendar_events = count(o, "calendar_events");
-            r.events_ahead = count(o, "events_ahead");
-            r.frame_hops = count(o, "frame_hops");
-            r.end_systems = count(o, "end_systems");
-            r.devices = count(o, "devices");
-            if (mode == trace_mode::pcap) {
-                r.pcap_bytes = directory_bytes(pcap_dir);
-                if (!keep_pcap) fs::remove_all(pcap_dir, ec);
-            }
-            all_ok = all_ok && r.ok;
-            b.runs.push_back(r);
+            best.cpu_samples = std::move(cpu_samples);
+            best.wall_samples = std::move(wall_samples);
+            all_ok = all_ok && best.ok;
+            b.runs.push_back(std::move(best));
         }
     }
     if (!keep_pcap) fs::remove(out + "/pcap", ec);   // only if empty

@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -83,11 +84,39 @@ TEST(bench, quick_run_writes_every_case_and_target) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/pcap"));
 }
 
+// --repeat: the reference and every case run N times; each figure is the fastest run's, and
+// every run's time is in bench.json.
+TEST(bench, repeat_reports_the_fastest_of_every_sample) {
+    const std::string dir = scratch_dir("bench_repeat");
+    std::string out;
+    ASSERT_EQ(ttesim("bench --quick --case star --repeat 3 --out '" + dir + "'", &out), 0) << out;
+    EXPECT_NE(out.find("(run 3 of 3)"), std::string::npos) << out;
+    const YAML::Node j = YAML::LoadFile(dir + "/bench.json");
+    EXPECT_EQ(j["repeat"].as<int>(), 3);
+    const auto fastest = [](const YAML::Node& samples) {
+        double m = samples[0].as<double>();
+        for (const auto& v : samples) m = std::min(m, v.as<double>());
+        return m;
+    };
+    ASSERT_EQ(j["reference"]["cpu_s_samples"].size(), 3u);
+    EXPECT_EQ(j["reference"]["cpu_s"].as<double>(), fastest(j["reference"]["cpu_s_samples"]));
+    ASSERT_EQ(j["runs"].size(), 2u);
+    for (const auto& r : j["runs"]) {
+        SCOPED_TRACE(r["traces"].as<std::string>());
+        ASSERT_EQ(r["cpu_s_samples"].size(), 3u);
+        ASSERT_EQ(r["wall_s_samples"].size(), 3u);
+        EXPECT_EQ(r["cpu_s"].as<double>(), fastest(r["cpu_s_samples"]));
+        for (const auto& v : r["cpu_s_samples"]) EXPECT_GT(v.as<double>(), 0);
+    }
+}
+
 TEST(bench, usage_errors_exit_two) {
     std::string out;
     EXPECT_EQ(ttesim("bench --case no_such_case --out '" + scratch_dir("bench_usage") + "'", &out), 2);
     EXPECT_NE(out.find("unknown case 'no_such_case'"), std::string::npos) << out;
     EXPECT_EQ(ttesim("bench --traces sometimes", &out), 2);
+    EXPECT_EQ(ttesim("bench --repeat 0", &out), 2);
+    EXPECT_NE(out.find("--repeat must be 1..100"), std::string::npos) << out;
     EXPECT_EQ(ttesim("bench --help", &out), 0);
     EXPECT_NE(out.find("--quick"), std::string::npos) << out;
     EXPECT_EQ(ttesim("bench --list", &out), 0);

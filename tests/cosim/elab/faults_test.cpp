@@ -226,8 +226,11 @@ TEST(faults, a_restarted_sm_sends_nothing_while_off_and_integrates_again_from_po
     std::ostringstream log;
     sim.run(log);
     const auto sm3 = static_cast<std::uint16_t>(r.value->device_index("sm3"));
-    for (const auto& t : rec.transmits)
-        if (t.at.device == sm3) EXPECT_TRUE(t.first_bit < 50'300 * us || t.first_bit >= 80'300 * us) << t.first_bit;
+    for (const auto& t : rec.transmits) {
+        if (t.at.device == sm3) {
+            EXPECT_TRUE(t.first_bit < 50'300 * us || t.first_bit >= 80'300 * us) << t.first_bit;
+        }
+    }
     // Every drop at sm3 is device_down while it is off: 2 CMs x 30 cycles.
     int down = 0;
     for (const auto& d : rec.drops) {

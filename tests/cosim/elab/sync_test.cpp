@@ -149,7 +149,9 @@ TEST(sync_medium, a_late_sm_integrates_without_a_new_coldstart) {
     EXPECT_LT(r.dev("sm6").first_stable, 56 * ps_per_ms);
     // Nobody else changed state after sm6 powered on: no new coldstart.
     for (const auto& c : log.changes) {
-        if (c.device != r.scenario.device_index("sm6")) EXPECT_LT(c.when, 50 * ps_per_ms) << c.reason;
+        if (c.device != r.scenario.device_index("sm6")) {
+            EXPECT_LT(c.when, 50 * ps_per_ms) << c.reason;
+        }
     }
 }
 
