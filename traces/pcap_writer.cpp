@@ -20,7 +20,6 @@ constexpr std::size_t record_header_bytes = 16;
 
 struct pcap_capture::record {
     ps_t timestamp = 0;           // first bit at the captured port
-    std::uint64_t sequence = 0;   // insertion order, breaks timestamp ties
     port_id port;
     const frame* source = nullptr;  // the frame object reported, to match on_abort
     bool is_transmit = false;
@@ -75,15 +74,6 @@ std::size_t encode_for_capture(const frame& f, std::uint8_t* out, std::size_t li
     for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
     return n;
 }
-
-// std::push_heap builds a max-heap; ordering by "later than" puts the oldest record on top.
-struct later_than {
-    template <class R>
-    bool operator()(const R* a, const R* b) const {
-        if (a->timestamp != b->timestamp) return a->timestamp > b->timestamp;
-        return a->sequence > b->sequence;
-    }
-};
 
 void check_indices(const network_names& names, std::uint16_t device, std::optional<std::uint16_t> port) {
     if (device >= names.devices.size())
@@ -142,16 +132,16 @@ void pcap_capture::on_transmit(port_id at, const frame& f, ps_t first_bit, ps_t 
 void pcap_capture::on_abort(port_id at, const frame& f, ps_t first_bit, ps_t when) {
     if (!is_open()) return;
     if (captures(at)) {
-        const auto match = std::find_if(heap_.begin(), heap_.end(), [&](const record* r) {
+        const auto first = pending_.begin() + static_cast<std::ptrdiff_t>(head_);
+        const auto match = std::find_if(first, pending_.end(), [&](const record* r) {
             return r->is_transmit && r->source == &f && r->timestamp == first_bit && r->port.device == at.device &&
                    r->port.port == at.port;
         });
         // The record is still pending: it cannot be written before `when - horizon`, and an
         // abort happens before the frame's last bit, i.e. within one wire time of first_bit.
-        if (match != heap_.end()) {
+        if (match != pending_.end()) {
             free_.push_back(*match);
-            heap_.erase(match);
-            std::make_heap(heap_.begin(), heap_.end(), later_than{});
+            pending_.erase(match);
             ++aborted_;
         }
     }
@@ -184,8 +174,9 @@ pcap_capture::record* pcap_capture::take_free_record() {
     if (free_.empty()) {
         storage_.push_back(std::make_unique<record>());
         free_.push_back(storage_.back().get());
-        // Keep the heap's capacity ahead of the pool, so that push_back never reallocates.
-        if (heap_.capacity() < storage_.size()) heap_.reserve(2 * storage_.size());
+        // Keep the buffer's capacity ahead of the pool, so that inserting never reallocates.
+        // (It holds the live records and a written prefix of at most max(63, live) entries.)
+        if (pending_.capacity() < 2 * storage_.size() + 64) pending_.reserve(4 * storage_.size() + 64);
     }
     record* r = free_.back();
     free_.pop_back();
@@ -203,15 +194,20 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
                                " ps is shorter than a frame's wire time");
     record* r = take_free_record();
     r->timestamp = timestamp;
-    r->sequence = next_sequence_++;
     r->port = at;
     r->source = &f;
     r->is_transmit = is_transmit;
     r->length = static_cast<std::uint32_t>(encode_for_capture(f, r->bytes(), snaplen_ ? snaplen_ : max_frame_bytes));
     if (corrupt && r->length == f.size)
         for (std::uint32_t i = r->length - fcs_bytes; i < r->length; ++i) r->bytes()[i] ^= 0xff;
-    heap_.push_back(r);
-    std::push_heap(heap_.begin(), heap_.end(), later_than{});
+    // After every record with the same or an earlier timestamp: ties keep their arrival order.
+    if (records_pending() == 0 || pending_.back()->timestamp <= timestamp) {
+        pending_.push_back(r);
+    } else {
+        const auto at = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(head_), pending_.end(), timestamp,
+                                         [](ps_t t, const record* p) { return t < p->timestamp; });
+        pending_.insert(at, r);
+    }
 }
 
 void pcap_capture::advance(ps_t event_time) {
@@ -220,13 +216,19 @@ void pcap_capture::advance(ps_t event_time) {
 }
 
 void pcap_capture::write_older_than(ps_t limit) {
-    while (!heap_.empty() && heap_.front()->timestamp < limit) write_oldest();
+    while (records_pending() > 0 && pending_[head_]->timestamp < limit) write_oldest();
 }
 
 void pcap_capture::write_oldest() {
-    std::pop_heap(heap_.begin(), heap_.end(), later_than{});
-    record* r = heap_.back();
-    heap_.pop_back();
+    record* r = pending_[head_++];
+    // Drop the written prefix when it is empty or outweighs the rest (amortised O(1)).
+    if (head_ == pending_.size()) {
+        pending_.clear();
+        head_ = 0;
+    } else if (head_ >= 64 && 2 * head_ >= pending_.size()) {
+        pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(head_));
+        head_ = 0;
+    }
     write_record(*r);
     free_.push_back(r);
 }
@@ -267,7 +269,7 @@ void pcap_capture::check_file_error(const char* doing) {
 
 void pcap_capture::flush() {
     if (!is_open()) return;
-    while (!heap_.empty()) write_oldest();
+    while (records_pending() > 0) write_oldest();
     drain();
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("flush failed: ") + std::strerror(errno ? errno : EIO));
@@ -285,8 +287,9 @@ void pcap_capture::release_file() {
     dumper_ = nullptr;
     pcap_ = nullptr;
     // Anything still pending can no longer be written.
-    for (record* r : heap_) free_.push_back(r);
-    heap_.clear();
+    for (std::size_t i = head_; i < pending_.size(); ++i) free_.push_back(pending_[i]);
+    pending_.clear();
+    head_ = 0;
     out_used_ = 0;
 }
 

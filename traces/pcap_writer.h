@@ -70,7 +70,7 @@ class pcap_capture : public tte::network_observer {
     const std::string& path() const { return path_; }
     bool is_open() const { return dumper_ != nullptr; }
     std::uint64_t records_written() const { return written_; }
-    std::size_t records_pending() const { return heap_.size(); }
+    std::size_t records_pending() const { return pending_.size() - head_; }
     std::uint64_t transmissions_aborted() const { return aborted_; }
     // Records in the pool (pending + free): stops growing once the capture is warm.
     std::size_t records_allocated() const { return storage_.size(); }
@@ -99,12 +99,15 @@ class pcap_capture : public tte::network_observer {
     ::pcap* pcap_ = nullptr;           // pcap_t, "dead" handle that only formats records
     ::pcap_dumper* dumper_ = nullptr;  // pcap_dumper_t
 
-    // Reorder buffer: a min-heap of pooled records on (timestamp, insertion sequence).
-    // Records are recycled through free_, so a warm capture allocates nothing per frame.
+    // Reorder buffer: pooled records sorted on (timestamp, arrival order), the oldest
+    // at head_. Most records arrive in order (a transmission is reported at its first bit)
+    // and go to the back with one comparison; a reception, up to one wire time late, moves
+    // past the few records younger than it. Writing takes from the front. Records are
+    // recycled through free_, so a warm capture allocates nothing per frame.
     std::vector<std::unique_ptr<record>> storage_;
     std::vector<record*> free_;
-    std::vector<record*> heap_;
-    std::uint64_t next_sequence_ = 0;
+    std::vector<record*> pending_;   // sorted from head_ on; before head_: already written
+    std::size_t head_ = 0;
     // Records written, not yet given to stdio.
     std::vector<std::uint8_t> out_;
     std::size_t out_used_ = 0;
