@@ -101,6 +101,64 @@ TEST(pcap_capture, equal_timestamps_keep_report_order) {
     expect_file(path, {{5000, bytes_of(*a)}, {5000, bytes_of(*b)}});
 }
 
+// A late reception with the timestamp of a record already pending goes after it (report
+// order breaks ties), before the later ones.
+TEST(pcap_capture, a_late_record_lands_after_its_equals_and_before_later_ones) {
+    frame_pool pool;
+    const std::string path = scratch_file("late_tie", "sw0.pcap");
+    auto a = test::critical_frame(pool, traffic_class::tt, 1, 64);
+    auto b = test::critical_frame(pool, traffic_class::tt, 2, 64);
+    auto c = test::critical_frame(pool, traffic_class::rc, 3, 200);
+    pcap_capture cap(path, names, sw0, std::nullopt, horizon);
+    const ps_t t0 = 100 * ps_per_us;
+    cap.on_transmit({sw0, 1}, *a, t0, t0 + wire(*a));
+    cap.on_transmit({sw0, 1}, *b, t0 + wire(*c), t0 + wire(*c) + wire(*b));
+    cap.on_receive({sw0, 0}, *c, t0, t0 + wire(*c));   // first bit at t0, like a
+    cap.close();
+    expect_file(path, {{t0, bytes_of(*a)}, {t0, bytes_of(*c)}, {t0 + wire(*c), bytes_of(*b)}});
+}
+
+// Many records pending at once (a busy device, frames every 1-3 us, receptions reported up to
+// one 1518 B wire time late): the file holds every record in (first bit, report) order — a
+// stable sort of the reports — through the buffer's compaction of its written prefix.
+TEST(pcap_capture, a_long_busy_stream_comes_out_as_a_stable_sort_of_the_reports) {
+    frame_pool pool;
+    const std::string path = scratch_file("busy", "sw0.pcap");
+    std::uint64_t rng = 12345;
+    const auto next = [&](std::uint64_t n) {
+        rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+        return (rng >> 33) % n;
+    };
+    std::vector<frame_ref> frames;
+    std::vector<std::pair<ps_t, std::size_t>> reports;   // (first bit, frame index), report order
+    {
+        pcap_capture cap(path, names, sw0, std::nullopt, horizon);
+        ps_t now = 200 * ps_per_us;
+        std::size_t most_pending = 0;
+        for (std::uint32_t i = 0; i < 5000; ++i) {
+            now += static_cast<ps_t>(1 + next(3)) * ps_per_us;
+            const auto size = static_cast<std::uint16_t>(64 + next(1455));
+            frames.push_back(test::critical_frame(pool, traffic_class::rc, 0x200, size, i));
+            const frame& f = *frames.back();
+            if (next(2) == 0) {
+                cap.on_transmit({sw0, 1}, f, now, now + wire(f));
+                reports.emplace_back(now, i);
+            } else {
+                cap.on_receive({sw0, 0}, f, now - wire(f), now);
+                reports.emplace_back(now - wire(f), i);
+            }
+            most_pending = std::max(most_pending, cap.records_pending());
+        }
+        EXPECT_GT(most_pending, 40u);   // the buffer really held many records
+        cap.close();
+        EXPECT_EQ(cap.records_written(), 5000u);
+    }
+    std::stable_sort(reports.begin(), reports.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<expected_record> expected;
+    for (const auto& [t, i] : reports) expected.push_back({truncated_to_ns(t), bytes_of(*frames[i])});
+    expect_file(path, expected);
+}
+
 // Whole frames: the FCS of a frame object is remembered between records (and captures) and
 // reused only for identical bytes. Every record must equal an independent encode_frame of the
 // frame as it was when recorded: the same frame in two captures, the frame after a change
