@@ -105,6 +105,9 @@ struct run_result {
     std::uint64_t delta_cycles = 0, activations = 0, frame_hops = 0, pcap_bytes = 0;
     std::uint64_t calendar_events = 0, events_ahead = 0;   // the network calendar's
     std::uint64_t end_systems = 0, devices = 0;
+    // The reference measured just before this run (events per CPU second): the machine's speed
+    // drifts by up to 2x within minutes, so a run is compared with the kernel of its moment.
+    double reference_rate = 0;
     // Every run of this case and mode (--repeat); the fields above are the fastest one's.
     std::vector<double> cpu_samples, wall_samples;
 
@@ -125,7 +128,13 @@ struct bench_results {
     double reference_rate() const {
         return reference_cpu_s > 0 ? static_cast<double>(reference_notifications) / reference_cpu_s : 0;
     }
-    double ratio(const run_result& r) const { return reference_rate() > 0 ? r.hops_per_cpu_s() / reference_rate() : 0; }
+    // Against the run's own reference when it has one, else the one at the start.
+    double reference_for(const run_result& r) const { return r.reference_rate > 0 ? r.reference_rate : reference_rate(); }
+    double ratio(const run_result& r) const {
+        return reference_for(r) > 0 ? r.hops_per_cpu_s() / reference_for(r) : 0;
+    }
+    // CPU per frame-hop in reference steps (kernel notifications of the run's moment).
+    double steps_per_hop(const run_result& r) const { return r.cpu_ns_per_hop() * 1e-9 * reference_for(r); }
     // Peak RSS above the empty child, per end system (traces-off runs hold no trace buffers).
     double bytes_per_es(const run_result& r) const {
         if (r.end_systems == 0) return 0;
@@ -186,12 +195,14 @@ std::vector<target> all_targets() {
     for (const char* c : {"scale_16", "scale_128", "scale_1024"})
         t.push_back(on_case(c, trace_mode::off, std::string(c) + ", traces off: frame-hops/s over the reference rate",
                             ratio, true, 1.0 / 8));
+    // CPU per hop in reference steps of each run's moment, so that a change of the machine's
+    // speed between the two runs does not count as growth.
     t.push_back({"scale_1024 / scale_16, traces off: CPU per frame-hop",
                  [](const bench_results& b) -> std::optional<double> {
                      const run_result* big = b.find("scale_1024", trace_mode::off);
                      const run_result* small = b.find("scale_16", trace_mode::off);
-                     if (!big || !small || small->cpu_ns_per_hop() <= 0) return std::nullopt;
-                     return big->cpu_ns_per_hop() / small->cpu_ns_per_hop();
+                     if (!big || !small || b.steps_per_hop(*small) <= 0) return std::nullopt;
+                     return b.steps_per_hop(*big) / b.steps_per_hop(*small);
                  },
                  false, 1.3});
     t.push_back(on_case("scale_1024", trace_mode::off, "scale_1024, traces off: peak RSS bytes per end system",
@@ -406,7 +417,7 @@ void print_table(const bench_results& b, std::ostream& out) {
     out << "Baseline peak RSS of a forked child: " << b.baseline_rss_kib << " KiB (subtracted for bytes/ES)\n\n";
     const std::vector<std::string> head = {"case",        "traces",     "sim s",      "wall s",      "CPU s",
                                            "sim s/wall s", "delta cycles", "activations", "cal. events", "frame-hops",
-                                           "hops/CPU s",  "x ref",      "ns/hop",     "peak RSS MiB", "bytes/ES"};
+                                           "hops/CPU s",  "ref/CPU s",  "x ref",      "ns/hop",     "peak RSS MiB", "bytes/ES"};
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : b.runs) {
         if (!r.ok) {
@@ -417,7 +428,8 @@ void print_table(const bench_results& b, std::ostream& out) {
                         fixed(r.sim_per_wall(), 1), compact(static_cast<double>(r.delta_cycles)),
                         compact(static_cast<double>(r.activations)), compact(static_cast<double>(r.calendar_events)),
                         compact(static_cast<double>(r.frame_hops)),
-                        compact(r.hops_per_cpu_s()), fixed(b.ratio(r), 3), fixed(r.cpu_ns_per_hop(), 0),
+                        compact(r.hops_per_cpu_s()), compact(b.reference_for(r)), fixed(b.ratio(r), 3),
+                        fixed(r.cpu_ns_per_hop(), 0),
                         fixed(static_cast<double>(r.peak_rss_kib) / 1024, 1),
                         r.end_systems ? compact(b.bytes_per_es(r)) : "-"});
     }
@@ -439,8 +451,9 @@ void print_table(const bench_results& b, std::ostream& out) {
     out << "\nwall/CPU: the simulation run (sc_start and closing the traces), not loading and elaboration;\n"
            "peak RSS: elaboration and run (the loader's peak, its YAML tree freed and trimmed first, is in\n"
            "bench.json as load_peak_rss_kib); bytes/ES: peak RSS above the baseline, per end system;\n"
-           "hops/CPU s and x ref: frame-hops per CPU second, and that over the reference rate; pcap: one\n"
-           "capture of every port of every device (the scenario's snap length).\n";
+           "hops/CPU s and x ref: frame-hops per CPU second, and that over ref/CPU s, the reference rate\n"
+           "measured just before that run (the machine's speed drifts); pcap: one capture of every port of\n"
+           "every device (the scenario's snap length).\n";
     if (b.repeat > 1)
         out << "Each row: the fastest (CPU) of " << b.repeat << " runs of the case (one when the first run took over "
             << fixed(repeat_wall_limit_s, 0) << " s wall);\nthe other machines' load varies the time of a run: every "
@@ -520,6 +533,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"activations\": " << r.activations << ", \"calendar_events\": " << r.calendar_events
             << ", \"events_ahead_of_kernel\": " << r.events_ahead << ", \"frame_hops\": " << r.frame_hops
             << ", \"frame_hops_per_cpu_s\": " << json_number(r.hops_per_cpu_s())
+            << ", \"reference_events_per_cpu_s\": " << json_number(b.reference_for(r))
             << ", \"ratio_to_reference\": " << json_number(b.ratio(r)) << ", \"cpu_ns_per_frame_hop\": "
             << json_number(r.cpu_ns_per_hop()) << ", \"peak_rss_kib\": " << r.peak_rss_kib
             << ", \"rss_loaded_kib\": " << r.rss_loaded_kib << ", \"rss_elaborated_kib\": " << r.rss_elaborated_kib
@@ -598,6 +612,22 @@ run_result run_case(const bench_case& c, const std::string& file, ps_t duration,
     return r;
 }
 
+// One run of the reference (the bare kernel's timed notifications) in a child of its own;
+// nothing when it failed (reported).
+std::optional<child_outcome> measure_reference(std::uint64_t notifications) {
+    child_outcome ref = run_in_child([&](std::FILE* f) {
+        const cosim::kernel_reference_result r = cosim::run_kernel_reference(notifications);
+        std::fprintf(f, "notifications %llu\ncpu_s %.9g\nwall_s %.9g\n", static_cast<unsigned long long>(r.notifications),
+                     r.cpu_seconds, r.wall_seconds);
+        return exit_ok;
+    });
+    if (ref.status != exit_ok) {
+        std::cerr << "ttesim bench: the reference run failed (status " << ref.status << ")\n";
+        return std::nullopt;
+    }
+    return ref;
+}
+
 // " (run 2 of 3)" in the progress lines when a case runs more than once.
 std::string of_runs(int k, int n) {
     return n > 1 ? " (run " + std::to_string(k + 1) + " of " + std::to_string(n) + ")" : std::string();
@@ -629,7 +659,8 @@ int cmd_bench(const std::vector<std::string>& args) {
         std::cout << "Usage: ttesim bench [--quick] [--out DIR] [--case NAME...]\n\n"
                      "Measures how fast the simulator runs on this machine. First the reference: the bare SystemC\n"
                      "kernel's rate of timed notifications of one sc_event from an SC_METHOD. Then every case twice,\n"
-                     "with traces off and with a pcap capture on every port, each in a child process of its own.\n"
+                     "with traces off and with a pcap capture on every port, each in a child process of its own\n"
+                     "and right after a short reference run of its own, which its ratio to the reference uses.\n"
                      "Each is run --repeat times (default 3) and the fastest run reported: on a shared machine the\n"
                      "same run can take twice as long a minute later. bench.json keeps every run's time.\n"
                      "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles,\n"
@@ -753,22 +784,14 @@ int cmd_bench(const std::vector<std::string>& args) {
     const std::uint64_t notifications = b.quick ? 2'000'000 : 20'000'000;
     for (int k = 0; k < b.repeat; ++k) {
         std::cerr << "bench: reference (bare kernel)" << of_runs(k, b.repeat) << "\n";
-        const child_outcome ref = run_in_child([&](std::FILE* f) {
-            const cosim::kernel_reference_result r = cosim::run_kernel_reference(notifications);
-            std::fprintf(f, "notifications %llu\ncpu_s %.9g\nwall_s %.9g\n", static_cast<unsigned long long>(r.notifications),
-                         r.cpu_seconds, r.wall_seconds);
-            return exit_ok;
-        });
-        if (ref.status != exit_ok) {
-            std::cerr << "ttesim bench: the reference run failed (status " << ref.status << ")\n";
-            return exit_failure;
-        }
-        const double cpu = number(ref, "cpu_s");
+        const std::optional<child_outcome> ref = measure_reference(notifications);
+        if (!ref) return exit_failure;
+        const double cpu = number(*ref, "cpu_s");
         b.reference_cpu_samples.push_back(cpu);
         if (k == 0 || cpu < b.reference_cpu_s) {
-            b.reference_notifications = count(ref, "notifications");
+            b.reference_notifications = count(*ref, "notifications");
             b.reference_cpu_s = cpu;
-            b.reference_wall_s = number(ref, "wall_s");
+            b.reference_wall_s = number(*ref, "wall_s");
         }
     }
 
@@ -783,7 +806,12 @@ int cmd_bench(const std::vector<std::string>& args) {
                           << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
                                            : std::string("the file's duration"))
                           << of_runs(k, b.repeat) << "\n";
-                const run_result r = run_case(c, files[c.name], duration, mode, out + "/pcap/" + c.name, keep_pcap);
+                // The run's own reference, a quarter of the first one's work, right before it.
+                const std::optional<child_outcome> ref = measure_reference(notifications / 4);
+                if (!ref) return exit_failure;
+                run_result r = run_case(c, files[c.name], duration, mode, out + "/pcap/" + c.name, keep_pcap);
+                const double ref_cpu = number(*ref, "cpu_s");
+                r.reference_rate = ref_cpu > 0 ? static_cast<double>(count(*ref, "notifications")) / ref_cpu : 0;
                 cpu_samples.push_back(r.cpu_s);
                 wall_samples.push_back(r.wall_s);
                 // A failed run is the one reported; otherwise the fastest.

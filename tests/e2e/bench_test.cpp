@@ -49,7 +49,10 @@ TEST(bench, quick_run_writes_every_case_and_target) {
         EXPECT_GT(r["peak_rss_kib"].as<double>(), 0);
         EXPECT_GT(r["end_systems"].as<double>(), 0);
         EXPECT_NEAR(r["frame_hops_per_cpu_s"].as<double>(), hops / cpu, hops / cpu * 1e-6);
-        EXPECT_NEAR(r["ratio_to_reference"].as<double>(), hops / cpu / ref, hops / cpu / ref * 1e-6);
+        // Each run against the reference measured just before it (a quarter of the first one's work).
+        const double own_ref = r["reference_events_per_cpu_s"].as<double>();
+        EXPECT_GT(own_ref, 0);
+        EXPECT_NEAR(r["ratio_to_reference"].as<double>(), hops / cpu / own_ref, hops / cpu / own_ref * 1e-6);
         EXPECT_NEAR(r["simulated_s_per_wall_s"].as<double>(),
                     r["simulated_s"].as<double>() / r["wall_s"].as<double>(), 1e-6 * r["simulated_s_per_wall_s"].as<double>());
         if (r["traces"].as<std::string>() == "pcap") {
@@ -70,6 +73,21 @@ TEST(bench, quick_run_writes_every_case_and_target) {
         if (r["traces"].as<std::string>() != "pcap") continue;
         EXPECT_EQ(r["frame_hops"].as<double>(), hops_off[r["case"].as<std::string>()]) << r["case"].as<std::string>();
     }
+
+    // Growth with size compares CPU per hop in reference steps of each run's own moment.
+    std::map<std::string, double> steps_off;
+    for (const auto& r : j["runs"])
+        if (r["traces"].as<std::string>() == "off")
+            steps_off[r["case"].as<std::string>()] =
+                r["cpu_ns_per_frame_hop"].as<double>() * 1e-9 * r["reference_events_per_cpu_s"].as<double>();
+    bool growth_seen = false;
+    for (const auto& t : j["targets"]) {
+        if (t["target"].as<std::string>() != "scale_1024 / scale_16, traces off: CPU per frame-hop") continue;
+        growth_seen = true;
+        const double expected = steps_off["scale_1024"] / steps_off["scale_16"];
+        EXPECT_NEAR(t["value"].as<double>(), expected, expected * 1e-6);
+    }
+    EXPECT_TRUE(growth_seen);
 
     // Every target was evaluated (all its cases ran) and carries a verdict.
     ASSERT_GE(j["targets"].size(), 6u + cases.size());
