@@ -105,11 +105,11 @@ struct run_result {
     std::uint64_t delta_cycles = 0, activations = 0, frame_hops = 0, pcap_bytes = 0;
     std::uint64_t calendar_events = 0, events_ahead = 0;   // the network calendar's
     std::uint64_t end_systems = 0, devices = 0;
-    // The reference measured just before this run (events per CPU second): the machine's speed
-    // drifts by up to 2x within minutes, so a run is compared with the kernel of its moment.
+    // The reference measured just before this run (events per CPU second): how fast the
+    // machine was at that moment (its speed drifts by up to 2x within minutes).
     double reference_rate = 0;
     // Every run of this case and mode (--repeat); the fields above are the fastest one's.
-    std::vector<double> cpu_samples, wall_samples;
+    std::vector<double> cpu_samples, wall_samples, reference_samples;
 
     double sim_per_wall() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
     double hops_per_cpu_s() const { return cpu_s > 0 ? static_cast<double>(frame_hops) / cpu_s : 0; }
@@ -120,7 +120,9 @@ struct bench_results {
     bool quick = false;
     std::uint64_t reference_notifications = 0;
     double reference_cpu_s = 0, reference_wall_s = 0;   // the fastest of the reference runs
-    std::vector<double> reference_cpu_samples;
+    std::vector<double> reference_cpu_samples;   // the runs at the start
+    std::uint64_t first_reference_notifications = 0;   // each of them
+    std::size_t reference_runs = 0;              // those and the one before every case run
     int repeat = 1;
     long baseline_rss_kib = 0;   // a forked child that does nothing: what every child starts with
     std::vector<run_result> runs;
@@ -128,13 +130,9 @@ struct bench_results {
     double reference_rate() const {
         return reference_cpu_s > 0 ? static_cast<double>(reference_notifications) / reference_cpu_s : 0;
     }
-    // Against the run's own reference when it has one, else the one at the start.
-    double reference_for(const run_result& r) const { return r.reference_rate > 0 ? r.reference_rate : reference_rate(); }
-    double ratio(const run_result& r) const {
-        return reference_for(r) > 0 ? r.hops_per_cpu_s() / reference_for(r) : 0;
-    }
-    // CPU per frame-hop in reference steps (kernel notifications of the run's moment).
-    double steps_per_hop(const run_result& r) const { return r.cpu_ns_per_hop() * 1e-9 * reference_for(r); }
+    // Against the fastest reference of the whole bench, the machine least disturbed: a run
+    // that was slowed down by other load can only look worse, never better.
+    double ratio(const run_result& r) const { return reference_rate() > 0 ? r.hops_per_cpu_s() / reference_rate() : 0; }
     // Peak RSS above the empty child, per end system (traces-off runs hold no trace buffers).
     double bytes_per_es(const run_result& r) const {
         if (r.end_systems == 0) return 0;
@@ -195,14 +193,12 @@ std::vector<target> all_targets() {
     for (const char* c : {"scale_16", "scale_128", "scale_1024"})
         t.push_back(on_case(c, trace_mode::off, std::string(c) + ", traces off: frame-hops/s over the reference rate",
                             ratio, true, 1.0 / 8));
-    // CPU per hop in reference steps of each run's moment, so that a change of the machine's
-    // speed between the two runs does not count as growth.
     t.push_back({"scale_1024 / scale_16, traces off: CPU per frame-hop",
                  [](const bench_results& b) -> std::optional<double> {
                      const run_result* big = b.find("scale_1024", trace_mode::off);
                      const run_result* small = b.find("scale_16", trace_mode::off);
-                     if (!big || !small || b.steps_per_hop(*small) <= 0) return std::nullopt;
-                     return b.steps_per_hop(*big) / b.steps_per_hop(*small);
+                     if (!big || !small || small->cpu_ns_per_hop() <= 0) return std::nullopt;
+                     return big->cpu_ns_per_hop() / small->cpu_ns_per_hop();
                  },
                  false, 1.3});
     t.push_back(on_case("scale_1024", trace_mode::off, "scale_1024, traces off: peak RSS bytes per end system",
@@ -330,6 +326,21 @@ std::uint64_t count(const child_outcome& c, const std::string& key) {
 }
 
 // The child of one run: load, elaborate, simulate, report.
+// A reference run's rate (events per CPU second); the bench's reference becomes it when it
+// is the fastest so far.
+double take_reference(bench_results& b, const child_outcome& ref) {
+    const double cpu = number(ref, "cpu_s");
+    const std::uint64_t n = count(ref, "notifications");
+    const double rate = cpu > 0 ? static_cast<double>(n) / cpu : 0;
+    ++b.reference_runs;
+    if (rate > b.reference_rate()) {
+        b.reference_notifications = n;
+        b.reference_cpu_s = cpu;
+        b.reference_wall_s = number(ref, "wall_s");
+    }
+    return rate;
+}
+
 int run_case_child(std::FILE* out, const std::string& file, ps_t duration, const std::vector<std::string>& sets,
                    trace_mode mode, const std::string& pcap_dir) {
     const double wall0 = wall_now(), cpu0 = cpu_seconds_self();
@@ -412,12 +423,12 @@ void print_table(const bench_results& b, std::ostream& out) {
         << compact(static_cast<double>(b.reference_notifications)) << " in " << fixed(b.reference_cpu_s, 3)
         << " s CPU = " << compact(b.reference_rate()) << " events per CPU second (" << fixed(b.reference_wall_s, 3)
         << " s wall)";
-    if (b.reference_cpu_samples.size() > 1) out << ", the fastest of " << b.reference_cpu_samples.size() << " runs";
+    if (b.reference_runs > 1) out << ", the fastest of " << b.reference_runs << " runs";
     out << "\n";
     out << "Baseline peak RSS of a forked child: " << b.baseline_rss_kib << " KiB (subtracted for bytes/ES)\n\n";
     const std::vector<std::string> head = {"case",        "traces",     "sim s",      "wall s",      "CPU s",
                                            "sim s/wall s", "delta cycles", "activations", "cal. events", "frame-hops",
-                                           "hops/CPU s",  "ref/CPU s",  "x ref",      "ns/hop",     "peak RSS MiB", "bytes/ES"};
+                                           "hops/CPU s",  "x ref",      "ref before",      "ns/hop",     "peak RSS MiB", "bytes/ES"};
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : b.runs) {
         if (!r.ok) {
@@ -428,7 +439,7 @@ void print_table(const bench_results& b, std::ostream& out) {
                         fixed(r.sim_per_wall(), 1), compact(static_cast<double>(r.delta_cycles)),
                         compact(static_cast<double>(r.activations)), compact(static_cast<double>(r.calendar_events)),
                         compact(static_cast<double>(r.frame_hops)),
-                        compact(r.hops_per_cpu_s()), compact(b.reference_for(r)), fixed(b.ratio(r), 3),
+                        compact(r.hops_per_cpu_s()), fixed(b.ratio(r), 3), compact(r.reference_rate),
                         fixed(r.cpu_ns_per_hop(), 0),
                         fixed(static_cast<double>(r.peak_rss_kib) / 1024, 1),
                         r.end_systems ? compact(b.bytes_per_es(r)) : "-"});
@@ -451,9 +462,10 @@ void print_table(const bench_results& b, std::ostream& out) {
     out << "\nwall/CPU: the simulation run (sc_start and closing the traces), not loading and elaboration;\n"
            "peak RSS: elaboration and run (the loader's peak, its YAML tree freed and trimmed first, is in\n"
            "bench.json as load_peak_rss_kib); bytes/ES: peak RSS above the baseline, per end system;\n"
-           "hops/CPU s and x ref: frame-hops per CPU second, and that over ref/CPU s, the reference rate\n"
-           "measured just before that run (the machine's speed drifts); pcap: one capture of every port of\n"
-           "every device (the scenario's snap length).\n";
+           "hops/CPU s and x ref: frame-hops per CPU second, and that over the reference rate above (the\n"
+           "fastest of all reference runs); ref before: the reference rate measured just before that run,\n"
+           "how fast the machine was then; pcap: one capture of every port of every device (the\n"
+           "scenario's snap length).\n";
     if (b.repeat > 1)
         out << "Each row: the fastest (CPU) of " << b.repeat << " runs of the case (one when the first run took over "
             << fixed(repeat_wall_limit_s, 0) << " s wall);\nthe other machines' load varies the time of a run: every "
@@ -519,7 +531,8 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
     out << "  \"reference\": {\"notifications\": " << b.reference_notifications
         << ", \"cpu_s\": " << json_number(b.reference_cpu_s) << ", \"wall_s\": " << json_number(b.reference_wall_s)
         << ", \"events_per_cpu_s\": " << json_number(b.reference_rate())
-        << ", \"cpu_s_samples\": " << samples(b.reference_cpu_samples) << "},\n";
+        << ", \"runs\": " << b.reference_runs << ", \"first_runs_notifications\": " << b.first_reference_notifications
+        << ", \"first_runs_cpu_s\": " << samples(b.reference_cpu_samples) << "},\n";
     out << "  \"baseline_rss_kib\": " << b.baseline_rss_kib << ",\n  \"runs\": [";
     const char* sep = "\n";
     for (const auto& r : b.runs) {
@@ -533,7 +546,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"activations\": " << r.activations << ", \"calendar_events\": " << r.calendar_events
             << ", \"events_ahead_of_kernel\": " << r.events_ahead << ", \"frame_hops\": " << r.frame_hops
             << ", \"frame_hops_per_cpu_s\": " << json_number(r.hops_per_cpu_s())
-            << ", \"reference_events_per_cpu_s\": " << json_number(b.reference_for(r))
+            << ", \"reference_before_events_per_cpu_s\": " << json_number(r.reference_rate)
             << ", \"ratio_to_reference\": " << json_number(b.ratio(r)) << ", \"cpu_ns_per_frame_hop\": "
             << json_number(r.cpu_ns_per_hop()) << ", \"peak_rss_kib\": " << r.peak_rss_kib
             << ", \"rss_loaded_kib\": " << r.rss_loaded_kib << ", \"rss_elaborated_kib\": " << r.rss_elaborated_kib
@@ -542,6 +555,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"end_systems\": " << r.end_systems << ", \"devices\": " << r.devices
             << ", \"bytes_per_end_system\": " << json_number(b.bytes_per_es(r)) << ", \"pcap_bytes\": " << r.pcap_bytes
             << ", \"cpu_s_samples\": " << samples(r.cpu_samples) << ", \"wall_s_samples\": " << samples(r.wall_samples)
+            << ", \"reference_before_samples\": " << samples(r.reference_samples)
             << "}";
         sep = ",\n";
     }
@@ -660,7 +674,8 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "Measures how fast the simulator runs on this machine. First the reference: the bare SystemC\n"
                      "kernel's rate of timed notifications of one sc_event from an SC_METHOD. Then every case twice,\n"
                      "with traces off and with a pcap capture on every port, each in a child process of its own\n"
-                     "and right after a short reference run of its own, which its ratio to the reference uses.\n"
+                     "and right after a short reference run (the machine's speed at that moment; the reference of\n"
+                     "the ratios is the fastest of all reference runs).\n"
                      "Each is run --repeat times (default 3) and the fastest run reported: on a shared machine the\n"
                      "same run can take twice as long a minute later. bench.json keeps every run's time.\n"
                      "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles,\n"
@@ -786,13 +801,9 @@ int cmd_bench(const std::vector<std::string>& args) {
         std::cerr << "bench: reference (bare kernel)" << of_runs(k, b.repeat) << "\n";
         const std::optional<child_outcome> ref = measure_reference(notifications);
         if (!ref) return exit_failure;
-        const double cpu = number(*ref, "cpu_s");
-        b.reference_cpu_samples.push_back(cpu);
-        if (k == 0 || cpu < b.reference_cpu_s) {
-            b.reference_notifications = count(*ref, "notifications");
-            b.reference_cpu_s = cpu;
-            b.reference_wall_s = number(*ref, "wall_s");
-        }
+        b.reference_cpu_samples.push_back(number(*ref, "cpu_s"));
+        b.first_reference_notifications = count(*ref, "notifications");
+        take_reference(b, *ref);
     }
 
     bool all_ok = true;
@@ -800,7 +811,7 @@ int cmd_bench(const std::vector<std::string>& args) {
         const ps_t duration = duration_of(c);
         for (trace_mode mode : modes) {
             run_result best;
-            std::vector<double> cpu_samples, wall_samples;
+            std::vector<double> cpu_samples, wall_samples, reference_samples;
             for (int k = 0; k < b.repeat; ++k) {
                 std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
                           << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
@@ -810,16 +821,17 @@ int cmd_bench(const std::vector<std::string>& args) {
                 const std::optional<child_outcome> ref = measure_reference(notifications / 4);
                 if (!ref) return exit_failure;
                 run_result r = run_case(c, files[c.name], duration, mode, out + "/pcap/" + c.name, keep_pcap);
-                const double ref_cpu = number(*ref, "cpu_s");
-                r.reference_rate = ref_cpu > 0 ? static_cast<double>(count(*ref, "notifications")) / ref_cpu : 0;
+                r.reference_rate = take_reference(b, *ref);
                 cpu_samples.push_back(r.cpu_s);
                 wall_samples.push_back(r.wall_s);
+                reference_samples.push_back(r.reference_rate);
                 // A failed run is the one reported; otherwise the fastest.
                 if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
                 if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
             }
             best.cpu_samples = std::move(cpu_samples);
             best.wall_samples = std::move(wall_samples);
+            best.reference_samples = std::move(reference_samples);
             all_ok = all_ok && best.ok;
             b.runs.push_back(std::move(best));
         }

@@ -49,10 +49,12 @@ TEST(bench, quick_run_writes_every_case_and_target) {
         EXPECT_GT(r["peak_rss_kib"].as<double>(), 0);
         EXPECT_GT(r["end_systems"].as<double>(), 0);
         EXPECT_NEAR(r["frame_hops_per_cpu_s"].as<double>(), hops / cpu, hops / cpu * 1e-6);
-        // Each run against the reference measured just before it (a quarter of the first one's work).
-        const double own_ref = r["reference_events_per_cpu_s"].as<double>();
-        EXPECT_GT(own_ref, 0);
-        EXPECT_NEAR(r["ratio_to_reference"].as<double>(), hops / cpu / own_ref, hops / cpu / own_ref * 1e-6);
+        // The ratio is against the bench's reference, the fastest of all reference runs, the one
+        // measured just before this run among them.
+        EXPECT_NEAR(r["ratio_to_reference"].as<double>(), hops / cpu / ref, hops / cpu / ref * 1e-6);
+        const double before = r["reference_before_events_per_cpu_s"].as<double>();
+        EXPECT_GT(before, 0);
+        EXPECT_LE(before, ref * (1 + 1e-9));
         EXPECT_NEAR(r["simulated_s_per_wall_s"].as<double>(),
                     r["simulated_s"].as<double>() / r["wall_s"].as<double>(), 1e-6 * r["simulated_s_per_wall_s"].as<double>());
         if (r["traces"].as<std::string>() == "pcap") {
@@ -74,17 +76,15 @@ TEST(bench, quick_run_writes_every_case_and_target) {
         EXPECT_EQ(r["frame_hops"].as<double>(), hops_off[r["case"].as<std::string>()]) << r["case"].as<std::string>();
     }
 
-    // Growth with size compares CPU per hop in reference steps of each run's own moment.
-    std::map<std::string, double> steps_off;
+    // Growth with size: CPU per hop at 1024 end systems over CPU per hop at 16.
+    std::map<std::string, double> ns_off;
     for (const auto& r : j["runs"])
-        if (r["traces"].as<std::string>() == "off")
-            steps_off[r["case"].as<std::string>()] =
-                r["cpu_ns_per_frame_hop"].as<double>() * 1e-9 * r["reference_events_per_cpu_s"].as<double>();
+        if (r["traces"].as<std::string>() == "off") ns_off[r["case"].as<std::string>()] = r["cpu_ns_per_frame_hop"].as<double>();
     bool growth_seen = false;
     for (const auto& t : j["targets"]) {
         if (t["target"].as<std::string>() != "scale_1024 / scale_16, traces off: CPU per frame-hop") continue;
         growth_seen = true;
-        const double expected = steps_off["scale_1024"] / steps_off["scale_16"];
+        const double expected = ns_off["scale_1024"] / ns_off["scale_16"];
         EXPECT_NEAR(t["value"].as<double>(), expected, expected * 1e-6);
     }
     EXPECT_TRUE(growth_seen);
@@ -116,8 +116,17 @@ TEST(bench, repeat_reports_the_fastest_of_every_sample) {
         for (const auto& v : samples) m = std::min(m, v.as<double>());
         return m;
     };
-    ASSERT_EQ(j["reference"]["cpu_s_samples"].size(), 3u);
-    EXPECT_EQ(j["reference"]["cpu_s"].as<double>(), fastest(j["reference"]["cpu_s_samples"]));
+    // The reference: the fastest of 3 runs at the start and the one before each of the 6 case
+    // runs (a quarter of the work each).
+    const YAML::Node ref = j["reference"];
+    ASSERT_EQ(ref["first_runs_cpu_s"].size(), 3u);
+    EXPECT_EQ(ref["runs"].as<int>(), 3 + 2 * 3);
+    double fastest_rate = ref["first_runs_notifications"].as<double>() / fastest(ref["first_runs_cpu_s"]);
+    for (const auto& r : j["runs"]) {
+        ASSERT_EQ(r["reference_before_samples"].size(), 3u);
+        for (const auto& v : r["reference_before_samples"]) fastest_rate = std::max(fastest_rate, v.as<double>());
+    }
+    EXPECT_NEAR(ref["events_per_cpu_s"].as<double>(), fastest_rate, fastest_rate * 1e-6);
     ASSERT_EQ(j["runs"].size(), 2u);
     for (const auto& r : j["runs"]) {
         SCOPED_TRACE(r["traces"].as<std::string>());
