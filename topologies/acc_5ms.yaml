@@ -102,7 +102,7 @@ nodes:
 traces:
   pcap: [rt.sw]          # the RT target's link: sensor and actuator messages, PCFs
   snaplen: 128 B         # whole TT frames and PCFs, headers of the 1518 B cross-traffic: every port of
-                         # acc_5ms for 100 s is 1.4 GB instead of 15 GB
+                         # acc_5ms for 100 s is 1.6 GB instead of 15 GB
   sync: false            # sync.csv would be ~57 MB for 100 s; the summary keeps the sync figures
   signals: [plant.v_host, plant.v_lead, plant.gap, ecu2.a_des, plant.throttle, plant.brake, ecu2.mode]
   timing: [1 s, 1010 ms]  # two periods in steady state (the global time base forms at ~6.5 ms)
