@@ -13,14 +13,9 @@ namespace {
 
 constexpr ps_t us = ps_per_us;
 
-std::string scenario_text(bool with_be) {
-    std::string s = R"(
-name: rc_shaping
-duration: 19.9 ms
-network:
-  rate: 100 Mbit/s
-  rc_queue: 4
-  devices:
+// a -- sw -- b at 100 Mbit/s over 100 ns links, up to the list of VLs (`network` adds keys).
+std::string a_sw_b(const std::string& name, const std::string& duration, const std::string& network = "") {
+    return "name: " + name + "\nduration: " + duration + "\nnetwork:\n  rate: 100 Mbit/s\n" + network + R"(  devices:
     - { name: a, kind: end_system }
     - { name: sw, kind: switch }
     - { name: b, kind: end_system }
@@ -28,8 +23,12 @@ network:
     - { ends: [a, sw], delay: 100 ns }
     - { ends: [sw, b], delay: 100 ns }
   virtual_links:
-    - { id: 20, class: RC, from: a, to: [b], bag: 1 ms, jitter: 0 s, interval: 250 us, size: 200 B }
 )";
+}
+
+std::string scenario_text(bool with_be) {
+    std::string s = a_sw_b("rc_shaping", "19.9 ms", "  rc_queue: 4\n") +
+                    "    - { id: 20, class: RC, from: a, to: [b], bag: 1 ms, jitter: 0 s, interval: 250 us, size: 200 B }\n";
     if (with_be) s += "  best_effort:\n    - { from: a, to: b, size: 1518 B, load: 100 % }\n";
     return s;
 }
@@ -83,20 +82,7 @@ TEST(rc_shaping, gaps_never_shrink_below_the_bag_when_best_effort_competes) {
 // frame waits and leaves by (priority, arrival): 105, 104 .. 100, then 168, 167 .. 106,
 // back to back one 64 B slot apart: (64 + 8 preamble + 12 IFG) B x 80 ns = 6.72 us.
 TEST(rc_shaping, arbitration_over_many_queues_takes_priority_then_arrival) {
-    std::string s = R"(
-name: rc_many
-duration: 500 us
-network:
-  rate: 100 Mbit/s
-  devices:
-    - { name: a, kind: end_system }
-    - { name: sw, kind: switch }
-    - { name: b, kind: end_system }
-  links:
-    - { ends: [a, sw], delay: 100 ns }
-    - { ends: [sw, b], delay: 100 ns }
-  virtual_links:
-)";
+    std::string s = a_sw_b("rc_many", "500 us");
     for (int k = 0; k < 70; ++k)
         s += "    - { id: " + std::to_string(100 + k) + ", class: RC, from: a, to: [b], bag: 1 ms, jitter: 0 s, size: 64 B, start: " +
              std::to_string(70 - k) + " ns, priority: " + (k < 6 ? "0" : "1") + " }\n";
