@@ -78,7 +78,9 @@ TEST(star, pcap_traces_decode_with_tshark_and_show_the_scheduled_one_hop_latency
             const double t = std::atof(r[0].c_str());
             EXPECT_GE(t, last) << file << ": timestamps must not decrease";
             last = t;
-            if (r.size() > 4) EXPECT_TRUE(r[4].empty()) << file << ": malformed packet at " << r[0];
+            if (r.size() > 4) {
+                EXPECT_TRUE(r[4].empty()) << file << ": malformed packet at " << r[0];
+            }
             const bool ct = r[1].rfind("03:04:05:06", 0) == 0;
             if (ct) {
                 ++critical;

@@ -219,7 +219,9 @@ TEST(frame_codec, prefix_encoding_equals_the_start_of_the_full_frame) {
         EXPECT_EQ(encode_frame_prefix(*f, part.data(), limit), 1518u);
         const auto diff = std::mismatch(full.begin(), full.begin() + static_cast<long>(limit), part.begin());
         EXPECT_EQ(diff.first - full.begin(), static_cast<long>(limit)) << "limit " << limit;
-        if (limit < 1514) EXPECT_EQ(part[limit], 0xee) << "filled padding past the limit " << limit;
+        if (limit < 1514) {
+            EXPECT_EQ(part[limit], 0xee) << "filled padding past the limit " << limit;
+        }
     }
 }
 
