@@ -107,7 +107,7 @@ struct run_result {
     std::uint64_t end_systems = 0, devices = 0;
     // The reference measured just before this run (events per CPU second): how fast the
     // machine was at that moment (its speed drifts by up to 2x within minutes).
-    double reference_rate = 0;
+    double reference_before = 0;
     // Every run of this case and mode (--repeat); the fields above are the fastest one's.
     std::vector<double> cpu_samples, wall_samples, reference_samples;
 
@@ -439,7 +439,7 @@ void print_table(const bench_results& b, std::ostream& out) {
                         fixed(r.sim_per_wall(), 1), compact(static_cast<double>(r.delta_cycles)),
                         compact(static_cast<double>(r.activations)), compact(static_cast<double>(r.calendar_events)),
                         compact(static_cast<double>(r.frame_hops)),
-                        compact(r.hops_per_cpu_s()), fixed(b.ratio(r), 3), compact(r.reference_rate),
+                        compact(r.hops_per_cpu_s()), fixed(b.ratio(r), 3), compact(r.reference_before),
                         fixed(r.cpu_ns_per_hop(), 0),
                         fixed(static_cast<double>(r.peak_rss_kib) / 1024, 1),
                         r.end_systems ? compact(b.bytes_per_es(r)) : "-"});
@@ -546,7 +546,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"activations\": " << r.activations << ", \"calendar_events\": " << r.calendar_events
             << ", \"events_ahead_of_kernel\": " << r.events_ahead << ", \"frame_hops\": " << r.frame_hops
             << ", \"frame_hops_per_cpu_s\": " << json_number(r.hops_per_cpu_s())
-            << ", \"reference_before_events_per_cpu_s\": " << json_number(r.reference_rate)
+            << ", \"reference_before_events_per_cpu_s\": " << json_number(r.reference_before)
             << ", \"ratio_to_reference\": " << json_number(b.ratio(r)) << ", \"cpu_ns_per_frame_hop\": "
             << json_number(r.cpu_ns_per_hop()) << ", \"peak_rss_kib\": " << r.peak_rss_kib
             << ", \"rss_loaded_kib\": " << r.rss_loaded_kib << ", \"rss_elaborated_kib\": " << r.rss_elaborated_kib
@@ -685,7 +685,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "DIR/bench.txt (the table) and the generated scale scenarios under DIR/scenarios/ (run one\n"
                      "with 'ttesim run').\n\n"
                      "A missed target is reported, not an error. Exit code 0 every run completed, 1 a run failed,\n"
-                     "2 bad usage (e.g. an unknown case). A full run takes about four minutes; --quick a few seconds.\n\n"
+                     "2 bad usage (e.g. an unknown case). A full run takes about five minutes; --quick a few seconds.\n\n"
                   << opts << "\nExamples:\n  ttesim bench --out out/bench\n  ttesim bench --quick --case star_sync scale_16\n";
         return exit_ok;
     }
@@ -817,14 +817,15 @@ int cmd_bench(const std::vector<std::string>& args) {
                           << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
                                            : std::string("the file's duration"))
                           << of_runs(k, b.repeat) << "\n";
-                // The run's own reference, a quarter of the first one's work, right before it.
+                // A short reference right before the run: the machine's speed at that moment (and
+                // one more candidate for the fastest reference).
                 const std::optional<child_outcome> ref = measure_reference(notifications / 4);
                 if (!ref) return exit_failure;
                 run_result r = run_case(c, files[c.name], duration, mode, out + "/pcap/" + c.name, keep_pcap);
-                r.reference_rate = take_reference(b, *ref);
+                r.reference_before = take_reference(b, *ref);
                 cpu_samples.push_back(r.cpu_s);
                 wall_samples.push_back(r.wall_s);
-                reference_samples.push_back(r.reference_rate);
+                reference_samples.push_back(r.reference_before);
                 // A failed run is the one reported; otherwise the fastest.
                 if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
                 if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
