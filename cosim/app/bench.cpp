@@ -685,7 +685,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "DIR/bench.txt (the table) and the generated scale scenarios under DIR/scenarios/ (run one\n"
                      "with 'ttesim run').\n\n"
                      "A missed target is reported, not an error. Exit code 0 every run completed, 1 a run failed,\n"
-                     "2 bad usage (e.g. an unknown case). A full run takes about five minutes; --quick a few seconds.\n\n"
+                     "2 bad usage (e.g. an unknown case). A full run takes about three minutes; --quick a few seconds.\n\n"
                   << opts << "\nExamples:\n  ttesim bench --out out/bench\n  ttesim bench --quick --case star_sync scale_16\n";
         return exit_ok;
     }
