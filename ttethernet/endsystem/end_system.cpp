@@ -189,8 +189,9 @@ void end_system::receive(std::uint16_t port_index, frame_ref f, ps_t /*first_bit
     if (!powered()) return drop(port_index, *f, drop_reason::device_down);
     if (take_pcf(port_index, f, last_bit)) return;
     if (f->ethertype == ethertype_pcf) return drop(port_index, *f, drop_reason::pcf_rejected);   // no role here
-    const ps_t local = clock_.local_at(last_bit);
     if (params_.ct.is_critical(f->dst)) {
+        // Local time of arrival: only TT acceptance and RC policing read it (not best effort).
+        const ps_t local = clock_.local_at(last_bit);
         const std::uint16_t id = f->dst.ct_id_field();
         const auto id_of = [](const auto& c) { return c.id; };
         if (const int tt = find_by_id(tt_rx_cfg_, id, id_of); tt >= 0) {

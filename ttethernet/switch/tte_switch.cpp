@@ -26,7 +26,6 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
     if (!powered()) return drop(in_port, *f, drop_reason::device_down);
     if (take_pcf(in_port, f, last_bit)) return;   // for this switch's CM role
     if (f->ethertype == ethertype_pcf) return relay_pcf(in_port, *f, last_bit, params_.cm_peer);   // no role: pass it on
-    const ps_t local = clock_.local_at(last_bit);
     if (!params_.ct.is_critical(f->dst)) {
         if (params_.learning) learn(f->src, in_port);
         const ps_t ready = last_bit + params_.technology_latency;
@@ -34,6 +33,8 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
         if (pipeline_.size() == 1) pipeline_head_.notify_at(ready);
         return;
     }
+    // Local time of arrival: only TT acceptance and RC policing read it (not best effort).
+    const ps_t local = clock_.local_at(last_bit);
     const std::uint16_t id = f->dst.ct_id_field();
     const auto id_of = [](const auto& vl) { return vl.id; };
     if (const int tt = find_by_id(params_.tt, id, id_of); tt >= 0)
