@@ -109,7 +109,7 @@ struct run_result {
     // machine was at that moment (its speed drifts by up to 2x within minutes).
     double reference_before = 0;
     // Every run of this case and mode (--repeat); the fields above are the fastest one's.
-    std::vector<double> cpu_samples, wall_samples, reference_samples;
+    std::vector<double> cpu_samples, wall_samples, reference_before_samples;
 
     double sim_per_wall() const { return wall_s > 0 ? simulated_s / wall_s : 0; }
     double hops_per_cpu_s() const { return cpu_s > 0 ? static_cast<double>(frame_hops) / cpu_s : 0; }
@@ -555,7 +555,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
             << ", \"end_systems\": " << r.end_systems << ", \"devices\": " << r.devices
             << ", \"bytes_per_end_system\": " << json_number(b.bytes_per_es(r)) << ", \"pcap_bytes\": " << r.pcap_bytes
             << ", \"cpu_s_samples\": " << samples(r.cpu_samples) << ", \"wall_s_samples\": " << samples(r.wall_samples)
-            << ", \"reference_before_samples\": " << samples(r.reference_samples)
+            << ", \"reference_before_samples\": " << samples(r.reference_before_samples)
             << "}";
         sep = ",\n";
     }
@@ -662,8 +662,9 @@ int cmd_bench(const std::vector<std::string>& args) {
          "override a scenario value in every run, as 'ttesim run --set' (repeatable)")
         ("duration,d", po::value<std::string>(), "simulate every case for this long instead, e.g. '200 ms' (profiling)")
         ("traces", po::value<std::string>()->default_value("both"), "which runs of each case: off, pcap or both")
-        ("repeat,r", po::value<int>(), "run the reference and every case N times and report the fastest run "
-         "(default 3, 1 with --quick; a case whose first run takes over 20 s runs once)")
+        ("repeat,r", po::value<int>(),
+         ("run the reference and every case N times and report the fastest run (default 3, 1 with --quick; a "
+          "case whose first run takes over " + fixed(repeat_wall_limit_s, 0) + " s runs once)").c_str())
         ("list", "list the cases and exit")
         ("keep-pcap", "keep the captures of the pcap runs under DIR/pcap/ (default: measured, then deleted)");
     po::variables_map vm;
@@ -811,7 +812,7 @@ int cmd_bench(const std::vector<std::string>& args) {
         const ps_t duration = duration_of(c);
         for (trace_mode mode : modes) {
             run_result best;
-            std::vector<double> cpu_samples, wall_samples, reference_samples;
+            std::vector<double> cpu_samples, wall_samples, reference_before_samples;
             for (int k = 0; k < b.repeat; ++k) {
                 std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
                           << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
@@ -825,14 +826,14 @@ int cmd_bench(const std::vector<std::string>& args) {
                 r.reference_before = take_reference(b, *ref);
                 cpu_samples.push_back(r.cpu_s);
                 wall_samples.push_back(r.wall_s);
-                reference_samples.push_back(r.reference_before);
+                reference_before_samples.push_back(r.reference_before);
                 // A failed run is the one reported; otherwise the fastest.
                 if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
                 if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
             }
             best.cpu_samples = std::move(cpu_samples);
             best.wall_samples = std::move(wall_samples);
-            best.reference_samples = std::move(reference_samples);
+            best.reference_before_samples = std::move(reference_before_samples);
             all_ok = all_ok && best.ok;
             b.runs.push_back(std::move(best));
         }

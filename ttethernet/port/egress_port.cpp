@@ -65,7 +65,7 @@ int egress_port::add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t cap
     return static_cast<int>(rc_.size() - 1);
 }
 
-void egress_port::rc_push(std::size_t queue, std::pair<std::uint64_t, frame_ref> e, bool front) {
+void egress_port::rc_push(std::size_t queue, rc_entry e, bool front) {
     rc_queue& q = rc_[queue];
     if (q.fifo.empty()) {
         rc_waiting_[queue / 64] |= std::uint64_t{1} << (queue % 64);
@@ -75,7 +75,7 @@ void egress_port::rc_push(std::size_t queue, std::pair<std::uint64_t, frame_ref>
     else q.fifo.push_back(std::move(e));
 }
 
-std::pair<std::uint64_t, frame_ref> egress_port::rc_pop(std::size_t queue) {
+egress_port::rc_entry egress_port::rc_pop(std::size_t queue) {
     rc_queue& q = rc_[queue];
     auto e = q.fifo.pop_front();
     if (q.fifo.empty()) {

@@ -86,13 +86,14 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
 
   private:
     static constexpr ps_t never = std::numeric_limits<ps_t>::max();
+    using rc_entry = std::pair<std::uint64_t, frame_ref>;   // (arrival order, frame)
     struct rc_queue {
         ps_t bag = 0;
         std::uint8_t priority = 0;
         std::uint32_t capacity = 0;
         ps_t last_start = -never;
         ps_t last_start_before = -never;   // restored when a preempted frame is requeued
-        ring<std::pair<std::uint64_t, frame_ref>> fifo;   // (arrival order, frame)
+        ring<rc_entry> fifo;
     };
     enum class source : std::uint8_t { none, tt, pcf, rc, be };
 
@@ -131,8 +132,8 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     // each rc_queue is a cache line of its own).
     std::vector<std::uint64_t> rc_waiting_;
     std::uint32_t rc_waiting_count_ = 0;
-    void rc_push(std::size_t queue, std::pair<std::uint64_t, frame_ref> e, bool front);
-    std::pair<std::uint64_t, frame_ref> rc_pop(std::size_t queue);
+    void rc_push(std::size_t queue, rc_entry e, bool front);
+    rc_entry rc_pop(std::size_t queue);
     ring<frame_ref> be_q_;
     std::uint64_t arrivals_ = 0;
 
