@@ -369,10 +369,15 @@ node_set::node_set(const scenario& s, const std::vector<tte_device*>& devices, r
             std::vector<rtos::sensor*> on_pe;
             for (std::size_t i = 0; i < n.sensors.size(); ++i)
                 if (!n.sensors[i].own_clock) on_pe.push_back(nd.sensors[i].get());
-            dev.add_clock_listener([pe, on_pe] {
-                pe->clock_changed();
-                for (rtos::sensor* s : on_pe) s->clock_changed();
-            });
+            dev.add_clock_listener({[pe, on_pe] {
+                                        bool in_time = pe->follow_clock();
+                                        for (const rtos::sensor* s : on_pe) in_time = s->follow_clock() && in_time;
+                                        return in_time;
+                                    },
+                                    [pe, on_pe] {
+                                        pe->clock_changed();
+                                        for (rtos::sensor* s : on_pe) s->clock_changed();
+                                    }});
         }
     }
 }

@@ -33,12 +33,22 @@ void sensor::start_of_simulation() {
 }
 
 void sensor::arm() {
+    // Armed early for a far sample (early_arm_instant); a wake-up before the sample's local
+    // time arms again (sample()).
     const ps_t now = now_ps();
+    const ps_t at = std::max(clock_.sim_at(next_local_), now);
+    if (armed_in_time(armed_, at, now)) return;
     due_.cancel();
-    due_.notify(to_sc(std::max<ps_t>(clock_.sim_at(next_local_) - now, 0)));
+    armed_ = early_arm_instant(at, now);
+    due_.notify(to_sc(armed_ - now));
 }
 
 void sensor::clock_changed() { arm(); }
+
+bool sensor::follow_clock() const {
+    const ps_t now = now_ps();
+    return armed_in_time(armed_, std::max(clock_.sim_at(next_local_), now), now);
+}
 
 void sensor::sample() {
     if (clock_.local_at(now_ps()) < next_local_) {   // woken early: the clock was stepped back

@@ -48,6 +48,9 @@ class sensor : public sc_core::sc_module {
     sensor(sc_core::sc_module_name name, const sensor_params& p, plant_variables& plant, pe_clock clock = {});
     // The clock was corrected: re-arm the next sample on it.
     void clock_changed();
+    // For a caller perhaps ahead of the kernel: true if the armed sample still fires in time
+    // on the corrected clock; false: clock_changed() is needed, at the kernel's time.
+    bool follow_clock() const;
 
     double value() const { return value_; }
     ps_t sampled_at() const { return sampled_at_; }
@@ -66,6 +69,7 @@ class sensor : public sc_core::sc_module {
     plant_variables::handle variable_ = 0;
     pe_clock clock_;
     ps_t next_local_ = 0;
+    ps_t armed_ = -1;   // the instant due_ is armed for (simulation time)
     double value_ = 0;
     ps_t sampled_at_ = -1;
     std::uint64_t samples_ = 0;

@@ -1,6 +1,7 @@
 #include "rtos/kernel/rtos.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "rtos/kernel/edf_policy.h"
 #include "rtos/kernel/fixed_priority_policy.h"
@@ -364,44 +365,62 @@ int rtos::pick() const {
 
 // --- timers ------------------------------------------------------------------------------------
 
-void rtos::arm_timers(ps_t now) {
-    if (armed_release_ >= 0 && armed_release_ <= now) armed_release_ = -1;   // it has fired
-    const ps_t next_local = activator_.next_release();
-    if (next_local == tt_activator::never) {
-        if (armed_release_ >= 0) release_due_.cancel();
-        armed_release_ = -1;
-    } else {
-        const ps_t at = std::max(clock_.sim_at(next_local), now);
-        if (at != armed_release_) {
-            release_due_.cancel();
-            release_due_.notify(to_sc(at - now));
-            armed_release_ = at;
-        }
-    }
+namespace {
+constexpr ps_t nothing_due = std::numeric_limits<ps_t>::max();   // rtos::never
 
+// Arm `e` for `due` (nothing_due: none) unless it is armed in time already; `armed` is the
+// instant it is armed for (-1: none). An event armed early (early_arm_instant) or for an
+// instant that a clock correction has moved later stays: its wake-up finds nothing due and
+// arms again from there.
+void arm_for(sc_core::sc_event& e, ps_t& armed, ps_t due, ps_t now) {
+    if (armed >= 0 && armed <= now) armed = -1;   // it has fired
+    if (due == nothing_due) {
+        if (armed >= 0) e.cancel();
+        armed = -1;
+        return;
+    }
+    if (armed_in_time(armed, due, now)) return;
+    e.cancel();
+    armed = early_arm_instant(due, now);
+    e.notify(to_sc(armed - now));
+}
+// arm_for would leave the event as it is.
+bool stays_armed(ps_t armed, ps_t due, ps_t now) {
+    return due == nothing_due ? armed <= now : armed_in_time(armed, due, now);
+}
+} // namespace
+
+ps_t rtos::release_due_at(ps_t now) const {
+    const ps_t next_local = activator_.next_release();
+    return next_local == tt_activator::never ? never : std::max(clock_.sim_at(next_local), now);
+}
+
+ps_t rtos::deadline_due_at(ps_t now) {
     next_deadline_ = never;
     for (const slot& s : slots_)
         if (is_active(s.state) && !s.missed && s.deadline < next_deadline_) next_deadline_ = s.deadline;
-    if (armed_deadline_ >= 0 && armed_deadline_ <= now) armed_deadline_ = -1;
-    if (next_deadline_ == never) {
-        if (armed_deadline_ >= 0) deadline_due_.cancel();
-        armed_deadline_ = -1;
-    } else {
-        const ps_t at = std::max(next_deadline_, now);
-        if (at != armed_deadline_) {
-            deadline_due_.cancel();
-            deadline_due_.notify(to_sc(at - now));
-            armed_deadline_ = at;
-        }
-    }
+    return next_deadline_ == never ? never : std::max(next_deadline_, now);
+}
+
+void rtos::arm_timers(ps_t now) {
+    arm_for(release_due_, armed_release_, release_due_at(now), now);
+    arm_for(deadline_due_, armed_deadline_, deadline_due_at(now), now);
+}
+
+void rtos::update_deadlines() {
+    for (slot& s : slots_)
+        if (is_active(s.state) && !s.info.isr) s.deadline = clock_.sim_at(s.deadline_local);
+}
+
+bool rtos::follow_clock() {
+    const ps_t now = now_ps();
+    update_deadlines();
+    return stays_armed(armed_release_, release_due_at(now), now) &&
+           stays_armed(armed_deadline_, deadline_due_at(now), now);
 }
 
 void rtos::clock_changed() {
-    for (slot& s : slots_)
-        if (is_active(s.state) && !s.info.isr) s.deadline = clock_.sim_at(s.deadline_local);
-    release_due_.cancel();
-    deadline_due_.cancel();
-    armed_release_ = armed_deadline_ = -1;
+    update_deadlines();
     arm_timers(now_ps());
 }
 

@@ -87,6 +87,10 @@ class rtos : public sc_core::sc_module, public irq_if {
     // The PE clock was corrected (or its reference stepped by the synchronisation service):
     // re-arm the next release and deadline on the corrected clock.
     void clock_changed();
+    // The same, for a caller that may be ahead of the kernel (a calendar callback: it must
+    // not touch a SystemC event): takes the corrected deadlines and answers true if the
+    // armed timers still fire in time; false: clock_changed() is needed, at the kernel's time.
+    bool follow_clock();
 
     // irq_if: request the ISR on `line`.
     void raise(std::uint32_t line) override;
@@ -150,6 +154,9 @@ class rtos : public sc_core::sc_module, public irq_if {
     void pause(ps_t now);
     void settle();
     void arm_timers(ps_t now);
+    ps_t release_due_at(ps_t now) const;   // the next release's instant, or never
+    ps_t deadline_due_at(ps_t now);        // the earliest deadline's (sets next_deadline_), or never
+    void update_deadlines();               // simulation instants of the local deadlines
 
     int pick() const;
     bool strictly_before(int a, int b) const;   // by ISR band and policy only

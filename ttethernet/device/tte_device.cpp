@@ -269,16 +269,20 @@ void tte_device::step_clock(ps_t delta, const char* why) {
 
 void tte_device::clock_changed() {
     if (clock_listeners_.empty()) return;
-    // Inside a calendar callback (perhaps ahead of the kernel): announce it at this instant
-    // through the external entry. Otherwise (a fault injected by a SystemC process): now.
-    if (clock_news_.in_callback()) clock_news_.notify_at(now_ps());
-    else tell_clock_listeners();
+    // Not in a calendar callback (a fault injected by a SystemC process): re-arm now.
+    if (!clock_news_.in_callback()) return tell_clock_listeners();
+    // Inside a calendar callback (perhaps ahead of the kernel): listeners whose events stay
+    // armed need nothing more; otherwise announce the change at this instant through the
+    // external entry.
+    bool followed = true;
+    for (const clock_listener& l : clock_listeners_) followed = l.follow() && followed;
+    if (!followed) clock_news_.notify_at(now_ps());
 }
 
 void tte_device::tell_clock_listeners() {
     // A listener re-arms SystemC events relative to the kernel's time: never ahead of it.
     assert(detail::network_now < 0);
-    for (const auto& f : clock_listeners_) f();
+    for (const clock_listener& l : clock_listeners_) l.rearm();
 }
 
 void tte_device::state_changed(sync_state from, sync_state to, const char* reason) {

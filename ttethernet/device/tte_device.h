@@ -67,12 +67,22 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void set_drift_walk(const drift_walk& w, std::uint64_t seed);
     void set_power_on(ps_t sim_time) { power_on_at_ = sim_time; }
     void set_mac(const mac_address& m) { mac_ = m; }
-    // Called after every change of this device's clock (a synchronisation step, a drift-walk
-    // step), e.g. to re-arm a PE that runs on it (rtos::rtos::clock_changed), at the
-    // instant of the change. Listeners act on SystemC processes: a change made by a calendar
-    // callback is announced by an external calendar entry at the same instant (so at the
-    // kernel's time, calendar.h), right after the callbacks already due then.
-    void add_clock_listener(std::function<void()> f) { clock_listeners_.push_back(std::move(f)); }
+    // Told of every change of this device's clock (a synchronisation step, a drift-walk
+    // step), e.g. a PE that runs on it (rtos::rtos), at the instant of the change.
+    //  - follow: at once, perhaps ahead of the kernel (in a calendar callback): bring the
+    //    listener's own instants up to date without touching a SystemC process, and answer
+    //    whether that is all (its armed events still fire in time);
+    //  - rearm: when some follow answered false, or the change is not made by a calendar
+    //    callback: re-arm its SystemC events. A change made by a calendar callback is then
+    //    announced by an external calendar entry at the same instant (so at the kernel's
+    //    time, calendar.h), right after the callbacks already due then.
+    // In synchronised operation the corrections are small, the armed events stay, and the
+    // calendar runs on ahead of the kernel: no stop per correction and per PE.
+    struct clock_listener {
+        std::function<bool()> follow;
+        std::function<void()> rearm;
+    };
+    void add_clock_listener(clock_listener l) { clock_listeners_.push_back(std::move(l)); }
 
     // --- faults and power (called at their simulation instants) ---
     // A power-on after a failure (a restart) starts the role again from its power-on state.
@@ -162,7 +172,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void clock_changed();
     void tell_clock_listeners();
 
-    std::vector<std::function<void()>> clock_listeners_;
+    std::vector<clock_listener> clock_listeners_;
     std::uint16_t index_;
     bool end_system_;
     frame_pool& pool_;

@@ -78,5 +78,48 @@ TEST(sensor_actuator, independent_sensor_clock) {
     EXPECT_EQ(s.value(), 1.5);
 }
 
+// A sensor on a corrected clock (a synchronised PE's), period 10 ms, offset 1 ms, each
+// correction followed by follow_clock() as the end system's clock listener does, and by
+// clock_changed() when it answers false. Samples: local 1 ms at 1 ms (armed at 0.95 ms,
+// clock_arm_margin early, then exactly); local 11 ms is then armed at 10.95 ms. Steps:
+//   2 ms  -30 us: the sample moves to 11.03 ms, after the armed instant: in time (true);
+//   5 ms  +70 us: to 10.96 ms, still after 10.95 ms (true);
+//   8 ms  +20 us: to 10.94 ms, before it (false): re-armed, the sample comes at 10.94 ms.
+class clock_stepper : public sc_core::sc_module {
+  public:
+    SC_HAS_PROCESS(clock_stepper);
+    clock_stepper(sc_core::sc_module_name n, local_clock& ref, sensor& s) : sc_core::sc_module(n), ref_(ref), s_(s) {
+        SC_THREAD(run);
+    }
+    std::vector<bool> followed;
+
+  private:
+    void step(ps_t at, ps_t delta) {
+        wait(to_sc(at - now_ps()));
+        ref_.correct(now_ps(), delta);
+        followed.push_back(s_.follow_clock());
+        if (!followed.back()) s_.clock_changed();
+    }
+    void run() {
+        step(ms(2), -us(30));
+        step(ms(5), us(70));
+        step(ms(8), us(20));
+    }
+    local_clock& ref_;
+    sensor& s_;
+};
+
+TEST(sensor_actuator, corrections_that_keep_the_armed_sample_in_time_do_not_re_arm_it) {
+    map_plant_variables plant;
+    plant.define("x", 2.5);
+    local_clock reference;
+    sensor s("sensor", {"x", ms(10), ms(1), 1}, plant, pe_clock::synchronised(reference));
+    clock_stepper stepper("stepper", reference, s);
+    sc_core::sc_start(to_sc(ms(12)));
+    EXPECT_EQ(s.samples(), 2u);
+    EXPECT_EQ(s.sampled_at(), us(10940));
+    EXPECT_EQ(stepper.followed, (std::vector<bool>{true, true, false}));
+}
+
 } // namespace
 } // namespace tte::rtos::test

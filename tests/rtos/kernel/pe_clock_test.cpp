@@ -73,5 +73,51 @@ TEST(pe_clock, synchronised_pe_follows_corrections_of_its_reference) {
     EXPECT_EQ(&pe.clock().base(), &reference);
 }
 
+// As the synchronisation service steps a synchronised PE's reference: nine corrections of
+// +1 us (at 1..9 ms), then one of +100 us at 12 ms, each followed by follow_clock() as the
+// end system's clock listener does, and by clock_changed() when it answers false.
+//   T (10 ms period, offset 0): release 0 at 0; release 1 (local 10 ms) is 10 ms ahead, so
+//   it is armed clock_arm_margin (50 us) early, at 9.95 ms; the corrections move it to
+//   10 ms - 9 x 1 us = 9.991 ms, never before 9.95 ms: no re-arm (follow_clock true); the
+//   wake-up at 9.95 ms arms 9.991 ms exactly. Release 2 (local 20 ms) is then at 19.991 ms,
+//   armed at 19.941 ms; the +100 us step moves it to 19.891 ms, before the armed instant:
+//   follow_clock answers false, clock_changed re-arms, the release comes at 19.891 ms.
+class syncing_stepper : public sc_core::sc_module {
+  public:
+    SC_HAS_PROCESS(syncing_stepper);
+    syncing_stepper(sc_core::sc_module_name n, local_clock& ref, rtos& pe) : sc_core::sc_module(n), ref_(ref), pe_(pe) {
+        SC_THREAD(run);
+    }
+    std::vector<bool> followed;
+
+  private:
+    void step(ps_t delta) {
+        ref_.correct(now_ps(), delta);
+        followed.push_back(pe_.follow_clock());
+        if (!followed.back()) pe_.clock_changed();
+    }
+    void run() {
+        for (int i = 0; i < 9; ++i) {
+            wait(to_sc(ms(1)));
+            step(us(1));
+        }
+        wait(to_sc(ms(3)));
+        step(us(100));
+    }
+    local_clock& ref_;
+    rtos& pe_;
+};
+
+TEST(pe_clock, small_corrections_keep_an_early_armed_release_a_large_one_re_arms_it) {
+    local_clock reference;
+    task_recorder rec;
+    rtos pe("pe", one_task(ms(10), 0), pe_clock::synchronised(reference));
+    syncing_stepper s("stepper", reference, pe);
+    pe.set_observer(&rec);
+    sc_core::sc_start(to_sc(ms(25)));
+    EXPECT_EQ(rec.times("T", k::release), (std::vector<ps_t>{0, us(9991), us(19891)}));
+    EXPECT_EQ(s.followed, (std::vector<bool>{true, true, true, true, true, true, true, true, true, false}));
+}
+
 } // namespace
 } // namespace tte::rtos::test

@@ -42,10 +42,28 @@ std::unique_ptr<sync_role> make_stepping_role(const sync_params&, sync_context& 
     return r;
 }
 
-std::vector<std::pair<std::uint32_t, ps_t>> run_with_step(ps_t step, std::int64_t drift_ppb = 0) {
+// A clock listener (as a PE on the end system's clock): what it was asked and when.
+struct listener_log {
+    bool follows = true;                 // what follow() answers
+    std::vector<ps_t> follow_calls;      // now_ps() of each follow()
+    std::vector<ps_t> rearm_calls;       // kernel time of each rearm()
+    std::vector<bool> rearm_ahead;       // rearm() ran ahead of the kernel
+};
+
+std::vector<std::pair<std::uint32_t, ps_t>> run_with_step(ps_t step, std::int64_t drift_ppb = 0,
+                                                          listener_log* log = nullptr) {
     g_step = step;
     static frame_pool pool;
     static end_system es("es", 0, pool, local_clock(drift_ppb), {{"none", port_params{}}}, end_system_params{});
+    if (log)
+        es.add_clock_listener({[log] {
+                                   log->follow_calls.push_back(now_ps());
+                                   return log->follows;
+                               },
+                               [log] {
+                                   log->rearm_calls.push_back(kernel_now_ps());
+                                   log->rearm_ahead.push_back(detail::network_now >= 0);
+                               }});
     sync_params p;
     p.int_cycle_duration = ps_per_ms;
     es.set_sync(p, pcf_config{}, &make_stepping_role, 0);
@@ -87,6 +105,26 @@ TEST(clock_step, steps_and_drift_combine) {
     ASSERT_EQ(fired.size(), 2u);
     EXPECT_EQ(fired[0].second, 49'995'001);
     EXPECT_EQ(fired[1].second, 699'930'008);
+}
+
+// The step at 50 us is made by a calendar callback. A listener whose events stay armed
+// (follow() true) is told at once and not re-armed; otherwise it is re-armed at the step's
+// instant, at the kernel's time (never ahead of it).
+TEST(clock_step, a_listener_that_follows_the_step_is_not_re_armed) {
+    listener_log log;
+    log.follows = true;
+    run_with_step(+300 * us, 0, &log);
+    EXPECT_EQ(log.follow_calls, (std::vector<ps_t>{50 * us}));
+    EXPECT_TRUE(log.rearm_calls.empty());
+}
+
+TEST(clock_step, a_listener_that_cannot_follow_is_re_armed_at_the_kernels_time) {
+    listener_log log;
+    log.follows = false;
+    run_with_step(+300 * us, 0, &log);
+    EXPECT_EQ(log.follow_calls, (std::vector<ps_t>{50 * us}));
+    EXPECT_EQ(log.rearm_calls, (std::vector<ps_t>{50 * us}));
+    EXPECT_EQ(log.rearm_ahead, (std::vector<bool>{false}));
 }
 
 } // namespace
