@@ -12,6 +12,14 @@ namespace tte {
 ps_t local_clock::raw_local_at(ps_t sim) const {
     const ps_t elapsed = sim - base_sim_;
     if (drift_ppb_ == 0) return base_local_ + elapsed;
+    // The usual case, from the last correction on and while elapsed * drift fits 64 bits
+    // (a synchronised clock is corrected every integration cycle): floor(elapsed * drift / 1e9)
+    // in one product and one division by a constant (a multiplication).
+    if (ps_t product; elapsed >= 0 && !__builtin_mul_overflow(elapsed, drift_ppb_, &product)) {
+        ps_t frac = product / billion;
+        if (product < 0 && frac * billion != product) --frac;
+        return base_local_ + elapsed + frac;
+    }
     if (drift_ppb_ <= -billion || drift_ppb_ >= billion) {
         const __int128 e = elapsed;
         return base_local_ + static_cast<ps_t>(e * (billion + drift_ppb_) / billion);
@@ -35,6 +43,23 @@ ps_t local_clock::local_at(ps_t sim) const {
 
 ps_t local_clock::ceil_scaled(ps_t span) const {
     const ps_t rate = billion + drift_ppb_;
+    // The usual case, a span of up to 9.2 ms (span * 1e9 fits 63 bits) from the last
+    // correction: ceil(x / rate) for x = span * 1e9 with the reciprocal of the rate
+    // (floor((2^64 - 1) / rate), computed when the drift is set) instead of a division. The
+    // estimate floor(x * inverse / 2^64) is floor(x / rate) or one less (the reciprocal is
+    // short of 2^64 / rate by less than 1 + 1 / rate <= 2, times x < 2^63: less than 2^64),
+    // which the remainder tells.
+    if (span >= 0 && span <= max_fast_span && inverse_rate_ != 0) {
+        const auto x = static_cast<std::uint64_t>(span) * static_cast<std::uint64_t>(billion);
+        const auto r = static_cast<std::uint64_t>(rate);
+        auto q = static_cast<std::uint64_t>((static_cast<unsigned __int128>(x) * inverse_rate_) >> 64);
+        std::uint64_t rest = x - q * r;
+        if (rest >= r) {
+            ++q;
+            rest -= r;
+        }
+        return static_cast<ps_t>(q + (rest != 0 ? 1 : 0));
+    }
     if (rate <= 0 || rate >= 2 * billion) {   // outside the loader's bound: the general way
         const __int128 target = static_cast<__int128>(span) * billion;
         auto q = static_cast<ps_t>(std::ceil(static_cast<long double>(span) * billion / static_cast<long double>(rate)));
@@ -82,7 +107,14 @@ void local_clock::set_drift(ps_t sim, std::int64_t drift_ppb) {
     base_local_ = raw_local_at(sim);
     base_sim_ = sim;
     drift_ppb_ = drift_ppb;
+    inverse_rate_ = inverse_of_rate(drift_ppb);
     ++version_;
+}
+
+std::uint64_t local_clock::inverse_of_rate(std::int64_t drift_ppb) {
+    const std::int64_t rate = billion + drift_ppb;
+    if (rate <= 0 || rate >= 2 * billion) return 0;   // outside the loader's bound: no fast path
+    return ~std::uint64_t{0} / static_cast<std::uint64_t>(rate);
 }
 
 } // namespace tte

@@ -7,6 +7,7 @@
 // Devices schedule actions in local time and convert to simulation time with sim_at();
 // the synchronisation service (a later issue) corrects the clock through correct().
 #include <cstdint>
+#include <limits>
 
 #include "ttethernet/core/time.h"
 
@@ -16,7 +17,8 @@ class local_clock {
   public:
     local_clock() = default;
     // `tick` > 1 ps: local time advances in steps of one tick (a counter clocked at 1/tick).
-    explicit local_clock(std::int64_t drift_ppb, ps_t tick = 1) : drift_ppb_(drift_ppb), tick_(tick < 1 ? 1 : tick) {}
+    explicit local_clock(std::int64_t drift_ppb, ps_t tick = 1)
+        : drift_ppb_(drift_ppb), tick_(tick < 1 ? 1 : tick), inverse_rate_(inverse_of_rate(drift_ppb)) {}
 
     // Local time at simulation time `sim` (>= the last correction).
     ps_t local_at(ps_t sim) const;
@@ -40,6 +42,9 @@ class local_clock {
     std::int64_t drift_ppb_ = 0;
     ps_t tick_ = 1;
     std::uint64_t version_ = 0;
+    std::uint64_t inverse_rate_ = inverse_of_rate(0);   // floor((2^64 - 1) / (1e9 + drift)), 0: none
+    static constexpr ps_t max_fast_span = std::numeric_limits<std::int64_t>::max() / billion;
+    static std::uint64_t inverse_of_rate(std::int64_t drift_ppb);
     // The unquantised local time (ps) at `sim`.
     ps_t raw_local_at(ps_t sim) const;
     // ceil(span * 1e9 / (1e9 + drift)), exact.
