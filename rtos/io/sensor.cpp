@@ -39,7 +39,7 @@ void sensor::arm() {
     const ps_t at = std::max(clock_.sim_at(next_local_), now);
     if (armed_in_time(armed_, at, now)) return;
     due_.cancel();
-    armed_ = early_arm_instant(at, now);
+    armed_ = early_arm_instant(at, now, clock_);
     due_.notify(to_sc(armed_ - now));
 }
 

@@ -47,16 +47,17 @@ class pe_clock {
 // synchronisation service steps a synchronised clock every integration cycle). An event
 // armed exactly must be cancelled and notified again at every correction, and a cancelled
 // notification stays in the kernel's queue until its instant: a release 10 ms ahead would
-// cost ten of them. Instead an instant more than 2 * clock_arm_margin ahead is armed
-// clock_arm_margin early; a correction then only needs a re-arm if it moves the instant
-// before the armed one, and the early wake-up, which finds nothing due, arms the exact
-// instant. Corrections in synchronised operation are within the precision (about 1 us per
-// cycle), far less than the margin.
+// cost ten of them. Instead, on a synchronised clock, an instant more than
+// 2 * clock_arm_margin ahead is armed clock_arm_margin early; a correction then only needs
+// a re-arm if it moves the instant before the armed one, and the early wake-up, which finds
+// nothing due, arms the exact instant. Corrections in synchronised operation are within the
+// precision (about 1 us per cycle), far less than the margin.
 inline constexpr ps_t clock_arm_margin = 50'000'000;   // 50 us
 
-// When to arm for `due` (simulation time, >= now).
-inline ps_t early_arm_instant(ps_t due, ps_t now) {
-    return due - now > 2 * clock_arm_margin ? due - clock_arm_margin : due;
+// When to arm for `due` (simulation time, >= now) on `clock`: early only on a synchronised
+// one (an independent clock is never corrected; a test or a fault that steps it re-arms).
+inline ps_t early_arm_instant(ps_t due, ps_t now, const pe_clock& clock) {
+    return clock.is_synchronised() && due - now > 2 * clock_arm_margin ? due - clock_arm_margin : due;
 }
 // An event armed at `armed` (-1: none) fires in time for `due` — at it or before it — and
 // has not fired yet at `now`.

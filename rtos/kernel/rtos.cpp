@@ -372,7 +372,7 @@ constexpr ps_t nothing_due = std::numeric_limits<ps_t>::max();   // rtos::never
 // instant it is armed for (-1: none). An event armed early (early_arm_instant) or for an
 // instant that a clock correction has moved later stays: its wake-up finds nothing due and
 // arms again from there.
-void arm_for(sc_core::sc_event& e, ps_t& armed, ps_t due, ps_t now) {
+void arm_for(sc_core::sc_event& e, ps_t& armed, ps_t due, ps_t now, const pe_clock& clock) {
     if (armed >= 0 && armed <= now) armed = -1;   // it has fired
     if (due == nothing_due) {
         if (armed >= 0) e.cancel();
@@ -381,7 +381,7 @@ void arm_for(sc_core::sc_event& e, ps_t& armed, ps_t due, ps_t now) {
     }
     if (armed_in_time(armed, due, now)) return;
     e.cancel();
-    armed = early_arm_instant(due, now);
+    armed = early_arm_instant(due, now, clock);
     e.notify(to_sc(armed - now));
 }
 // arm_for would leave the event as it is.
@@ -403,8 +403,8 @@ ps_t rtos::deadline_due_at(ps_t now) {
 }
 
 void rtos::arm_timers(ps_t now) {
-    arm_for(release_due_, armed_release_, release_due_at(now), now);
-    arm_for(deadline_due_, armed_deadline_, deadline_due_at(now), now);
+    arm_for(release_due_, armed_release_, release_due_at(now), now, clock_);
+    arm_for(deadline_due_, armed_deadline_, deadline_due_at(now), now, clock_);
 }
 
 void rtos::update_deadlines() {
