@@ -74,7 +74,7 @@ void tte_device::power_on() {
     if (lived_ && make_role_) role_ = make_role_(sync_, *this, sm_bit_);
     lived_ = true;
     for (auto& p : ports_) p->restart();
-    if (walk_.every > 0) at_local(clock_.local_now() + walk_.every, {drift_step, 0, {}, 0});
+    if (walk_.every > 0) at_local(clock_.local_now() + walk_.every, drift_step, 0);
     on_powered_on();
     if (role_) role_->power_on();
 }
@@ -99,19 +99,69 @@ void tte_device::set_pcf_fault(bool active, bool replace_membership, std::uint32
 
 // --- local-time actions ------------------------------------------------------------------
 
-void tte_device::at_local(ps_t local_time, action a) {
+void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t index, frame_ref frame, std::int64_t arg) {
+    // The fields are passed and stored one by one, and the heap is sifted by hand, so that
+    // no struct is built on the stack and read back at once as wider words than were
+    // written (the processor cannot forward such stores to the load: a stall per action).
     std::uint32_t slot;
     if (free_slots_.empty()) {
         slot = static_cast<std::uint32_t>(slots_.size());
-        slots_.push_back({epoch_, std::move(a)});
+        slots_.emplace_back();
     } else {
         slot = free_slots_.back();
         free_slots_.pop_back();
-        slots_[slot] = {epoch_, std::move(a)};
     }
-    heap_.push_back({local_time, seq_++, slot});
-    std::push_heap(heap_.begin(), heap_.end(), later{});
+    pending& p = slots_[slot];
+    p.epoch = epoch_;
+    p.act.kind = kind;
+    p.act.index = index;
+    p.act.frame = std::move(frame);
+    p.act.arg = arg;
+    push_entry(local_time, seq_++, slot);
     if (armed_local_ < 0 || local_time < armed_local_) arm_actions();
+}
+
+// A binary min-heap on (local, seq) with std::make_heap's layout (step_clock rebuilds it so).
+void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot) {
+    std::size_t i = heap_.size();
+    heap_.emplace_back();
+    while (i > 0) {
+        const std::size_t parent = (i - 1) / 2;
+        const entry& up = heap_[parent];
+        if (up.local < local || (up.local == local && up.seq < seq)) break;
+        heap_[i] = up;
+        i = parent;
+    }
+    entry& e = heap_[i];
+    e.local = local;
+    e.seq = seq;
+    e.slot = slot;
+}
+
+std::uint32_t tte_device::pop_entry() {
+    const std::uint32_t slot = heap_.front().slot;
+    const std::size_t n = heap_.size() - 1;   // entries left
+    if (n > 0) {
+        const ps_t local = heap_[n].local;
+        const std::uint64_t seq = heap_[n].seq;
+        const std::uint32_t last_slot = heap_[n].slot;
+        std::size_t i = 0;
+        for (;;) {
+            std::size_t child = 2 * i + 1;
+            if (child >= n) break;
+            if (child + 1 < n && later{}(heap_[child], heap_[child + 1])) ++child;
+            const entry& c = heap_[child];
+            if (local < c.local || (local == c.local && seq < c.seq)) break;
+            heap_[i] = c;
+            i = child;
+        }
+        entry& e = heap_[i];
+        e.local = local;
+        e.seq = seq;
+        e.slot = last_slot;
+    }
+    heap_.pop_back();
+    return slot;
 }
 
 void tte_device::arm_actions() {
@@ -134,16 +184,15 @@ void tte_device::serve_actions() {
             clock_version = clock_.version();
             local_now = clock_.local_at(now);
         }
-        if (heap_.front().local > local_now) break;
-        std::pop_heap(heap_.begin(), heap_.end(), later{});
-        const entry e = heap_.back();
-        heap_.pop_back();
+        const ps_t local = heap_.front().local;
+        if (local > local_now) break;
+        const std::uint32_t slot = pop_entry();
         // Moved out before it runs: the action may schedule others, which reuse slots.
-        pending p = std::move(slots_[e.slot]);
-        free_slots_.push_back(e.slot);
+        pending p = std::move(slots_[slot]);
+        free_slots_.push_back(slot);
         if (p.epoch != epoch_ || !powered_) continue;
-        if (p.act.kind >= first_base_kind) on_base_action(e.local, p.act);
-        else on_action(e.local, p.act);
+        if (p.act.kind >= first_base_kind) on_base_action(local, p.act);
+        else on_action(local, p.act);
     }
     arm_actions();
 }
@@ -165,7 +214,7 @@ void tte_device::on_base_action(ps_t local_time, action& a) {
         const std::int64_t step = walk_rng_->uniform(-walk_.step_ppb, walk_.step_ppb);
         const std::int64_t drift = std::clamp(clock_.drift_ppb() + step, -walk_.max_ppb, walk_.max_ppb);
         clock_.set_drift(now_ps(), drift);
-        at_local(local_time + walk_.every, {drift_step, 0, {}, 0});
+        at_local(local_time + walk_.every, drift_step, 0);
         arm_actions();   // the rate changed: the head's simulation time moved
         clock_changed();
         break;
@@ -189,7 +238,7 @@ bool tte_device::take_pcf(std::uint16_t port, frame_ref& f, ps_t last_bit) {
         return true;
     }
     const ps_t pit = permanence_pit(clock_.local_at(last_bit), tc, pcf_.max_transmission_delay);
-    at_local(pit, {pcf_permanent, port, std::move(f), 0});
+    at_local(pit, pcf_permanent, port, std::move(f));
     return true;
 }
 
@@ -209,7 +258,7 @@ void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit,
 
 void tte_device::set_timer(std::uint32_t id, ps_t at) {
     const std::uint64_t gen = ++timer_generation_[id];
-    at_local(at, {sync_timer, id, {}, static_cast<std::int64_t>(gen)});
+    at_local(at, sync_timer, id, {}, static_cast<std::int64_t>(gen));
 }
 
 void tte_device::cancel_timer(std::uint32_t id) { ++timer_generation_[id]; }
@@ -228,7 +277,7 @@ void tte_device::dispatch_pcf(const pcf_fields& given) {
     }
     frame_ref holder = new_frame();
     holder->pcf = fields;
-    at_local(clock_.local_now() + shift, {pcf_shifted, 0, std::move(holder), 0});
+    at_local(clock_.local_now() + shift, pcf_shifted, 0, std::move(holder));
 }
 
 void tte_device::send_pcf(const pcf_fields& fields) {

@@ -115,7 +115,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
         std::int64_t arg = 0;
     };
     static constexpr std::uint32_t first_base_kind = 0x1000;
-    void at_local(ps_t local_time, action a);
+    void at_local(ps_t local_time, std::uint32_t kind, std::uint32_t index, frame_ref frame = {}, std::int64_t arg = 0);
     virtual void on_action(ps_t local_time, action& a) = 0;
     // Hooks for the derived device.
     virtual void on_powered_on() {}
@@ -157,6 +157,8 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
         }
     };
     void serve_actions();
+    void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot);
+    std::uint32_t pop_entry();   // the earliest entry's slot
     void arm_actions();
     void on_base_action(ps_t local_time, action& a);
     void start_of_simulation() override;

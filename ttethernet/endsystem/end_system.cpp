@@ -34,9 +34,9 @@ void end_system::on_powered_on() {
     const ps_t now = clock_.local_now();
     if (tt_allowed(role() ? role()->state() : sync_state::init)) plan_tt();
     for (std::uint32_t i = 0; i < params_.rc_send.size(); ++i)
-        at_local(std::max(params_.rc_send[i].start, now), {rc_produce, i, {}, 0});
+        at_local(std::max(params_.rc_send[i].start, now), rc_produce, i);
     for (std::uint32_t i = 0; i < params_.be_flows.size(); ++i)
-        at_local(std::max(params_.be_flows[i].start, now), {be_produce, i, {}, 0});
+        at_local(std::max(params_.be_flows[i].start, now), be_produce, i);
 }
 
 void end_system::plan_tt() {
@@ -48,7 +48,7 @@ void end_system::plan_tt() {
         ps_t phase = (now - vl.offset) % vl.period;
         if (phase < 0) phase += vl.period;
         const ps_t next = phase == 0 ? now : now - phase + vl.period;
-        at_local(next, {tt_dispatch, i, {}, tt_epoch_});
+        at_local(next, tt_dispatch, i, {}, tt_epoch_);
     }
 }
 
@@ -98,7 +98,7 @@ ps_t end_system::draw_gap(std::size_t flow) {
 
 void end_system::hand_over(kind k, std::uint32_t index, frame_ref f, ps_t local_time) {
     const ps_t wait = params_.host_latency.delay(f->cls, f->size);
-    if (wait > 0) return at_local(local_time + wait, {k, index, std::move(f), 0});
+    if (wait > 0) return at_local(local_time + wait, k, index, std::move(f));
     switch (k) {
     case tt_handover: return send_tt(index, std::move(f));
     case rc_handover: return queue_rc(index, std::move(f));
@@ -138,7 +138,7 @@ bool end_system::start_babble(std::uint16_t vl, ps_t interval, std::uint8_t faul
     b.seq = babble_.seq;
     b.epoch = babble_.epoch + 1;
     babble_ = b;
-    at_local(clock_.local_now(), {babble_send, 0, {}, babble_.epoch});
+    at_local(clock_.local_now(), babble_send, 0, {}, babble_.epoch);
     return true;
 }
 
@@ -151,7 +151,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         frame_ref f = make_frame(babble_.cls, babble_.vl, babble_.seq++, babble_.size);
         f->fault = babble_.fault;
         port(babble_.port).send_tt(std::move(f));
-        at_local(local_time + babble_.interval, {babble_send, 0, {}, babble_.epoch});
+        at_local(local_time + babble_.interval, babble_send, 0, {}, babble_.epoch);
         break;
     }
     case tt_dispatch: {
@@ -160,7 +160,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         frame_ref f = make_frame(traffic_class::tt, vl.id, tt_seq_[a.index]++, vl.size);
         fill_payload(*f);
         hand_over(tt_handover, a.index, std::move(f), local_time);
-        at_local(local_time + vl.period, {tt_dispatch, a.index, {}, tt_epoch_});
+        at_local(local_time + vl.period, tt_dispatch, a.index, {}, tt_epoch_);
         break;
     }
     case rc_produce: {
@@ -168,7 +168,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         frame_ref f = make_frame(traffic_class::rc, vl.id, rc_seq_[a.index]++, vl.size);
         fill_payload(*f);
         hand_over(rc_handover, a.index, std::move(f), local_time);
-        at_local(local_time + vl.interval, {rc_produce, a.index, {}, 0});
+        at_local(local_time + vl.interval, rc_produce, a.index);
         break;
     }
     case be_produce: {
@@ -176,7 +176,7 @@ void end_system::on_action(ps_t local_time, action& a) {
         frame_ref f = make_frame(traffic_class::be, fl.flow, be_seq_[a.index]++, fl.size);
         f->dst = fl.dst;
         hand_over(be_handover, a.index, std::move(f), local_time);
-        at_local(local_time + draw_gap(a.index), {be_produce, a.index, {}, 0});
+        at_local(local_time + draw_gap(a.index), be_produce, a.index);
         break;
     }
     case tt_handover: send_tt(a.index, std::move(a.frame)); break;

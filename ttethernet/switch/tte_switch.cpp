@@ -49,7 +49,7 @@ void tte_switch::receive_tt(std::size_t i, std::uint16_t in_port, frame_ref f, p
     std::int64_t k = 0;
     if (const auto why = tt_state_[i].accept(local, k)) return drop(in_port, *f, *why);
     const ps_t period_start = k * vl.period;
-    for (const auto& [out, send] : vl.egress) at_local(period_start + send, {tt_send, out, f, 0});
+    for (const auto& [out, send] : vl.egress) at_local(period_start + send, tt_send, out, f);
 }
 
 void tte_switch::receive_rc(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
