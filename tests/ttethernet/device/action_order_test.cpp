@@ -1,0 +1,70 @@
+// A device's local-time actions run in the order of their local times, and actions due at
+// the same local time in the order they were scheduled (paper §3.1.2: clock events; the
+// order makes every run reproducible). Driven through a role's timers (sync_context).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <numeric>
+
+#include "ttethernet/endsystem/end_system.h"
+#include "ttethernet/link/link.h"
+
+namespace tte {
+namespace {
+
+constexpr ps_t us = ps_per_us;
+constexpr std::uint32_t timers = 24;
+
+// Timer i at local 100 us + ((7 i) mod 5) * 10 us: five instants, each shared by four or
+// five timers, scheduled in the order 0, 1, ..., 23 (so neither in time order nor grouped).
+ps_t due(std::uint32_t i) { return 100 * us + static_cast<ps_t>((7 * i) % 5) * 10 * us; }
+
+struct ordering_role : sync_role {
+    sync_context& ctx;
+    std::vector<std::pair<std::uint32_t, ps_t>> fired;   // (timer, simulation time)
+    explicit ordering_role(sync_context& c) : ctx(c) {}
+    void power_on() override {
+        for (std::uint32_t i = 0; i < timers; ++i) ctx.set_timer(i, due(i));
+    }
+    void on_timer(std::uint32_t id) override { fired.push_back({id, now_ps()}); }
+    void on_permanent(const permanent_pcf&) override {}
+    sync_state state() const override { return sync_state::sync; }
+    sync_role_kind kind() const override { return sync_role_kind::sm; }
+    std::uint32_t local_integration_cycle() const override { return 0; }
+};
+
+ordering_role* g_role = nullptr;
+std::unique_ptr<sync_role> make_ordering_role(const sync_params&, sync_context& ctx, std::uint32_t) {
+    auto r = std::make_unique<ordering_role>(ctx);
+    g_role = r.get();
+    return r;
+}
+
+TEST(action_order, by_local_time_then_by_scheduling_order) {
+    frame_pool pool;
+    end_system es("es", 0, pool, local_clock(0), {{"none", port_params{}}}, end_system_params{});
+    sync_params p;
+    p.int_cycle_duration = ps_per_ms;
+    es.set_sync(p, pcf_config{}, &make_ordering_role, 0);
+    link_half wire("wire", link_params{});
+    es.port(0).tx.bind(wire.in);
+    wire.out.bind(es.port(0).rx);
+    sc_core::sc_start(to_sc(ps_per_ms));
+
+    std::vector<std::uint32_t> order(timers);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [](std::uint32_t a, std::uint32_t b) { return due(a) < due(b); });
+    // By hand: (7 i) mod 5 = 0 for i = 0, 5, 10, 15, 20; 1 for 3, 8, 13, 18, 23; 2 for 1, 6,
+    // 11, 16, 21; 3 for 4, 9, 14, 19; 4 for 2, 7, 12, 17, 22.
+    ASSERT_EQ(order, (std::vector<std::uint32_t>{0, 5, 10, 15, 20, 3, 8, 13, 18, 23, 1, 6, 11, 16, 21, 4, 9, 14, 19, 2,
+                                                 7, 12, 17, 22}));
+    ASSERT_EQ(g_role->fired.size(), timers);
+    for (std::uint32_t k = 0; k < timers; ++k) {
+        EXPECT_EQ(g_role->fired[k].first, order[k]) << k;
+        EXPECT_EQ(g_role->fired[k].second, due(order[k])) << k;   // a perfect clock: local = simulation time
+    }
+}
+
+} // namespace
+} // namespace tte
