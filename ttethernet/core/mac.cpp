@@ -4,20 +4,6 @@
 
 namespace tte {
 
-mac_address mac_address::from_u64(std::uint64_t v) {
-    mac_address m;
-    for (int i = 5; i >= 0; --i) {
-        m.bytes[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v & 0xff);
-        v >>= 8;
-    }
-    return m;
-}
-
-mac_address mac_address::critical(std::uint32_t ct_marker, std::uint16_t ct_id) {
-    return from_u64((static_cast<std::uint64_t>(ct_marker) << 16) | ct_id);
-}
-
-
 std::string mac_address::to_string() const {
     char buf[18];
     std::snprintf(buf, sizeof buf, "%02X-%02X-%02X-%02X-%02X-%02X", bytes[0], bytes[1], bytes[2], bytes[3],

@@ -12,13 +12,23 @@ namespace tte {
 struct mac_address {
     std::array<std::uint8_t, 6> bytes{};
 
-    static mac_address from_u64(std::uint64_t v);
+    // Inline: every critical frame and every PCF is addressed so when it is made.
+    static mac_address from_u64(std::uint64_t v) {
+        mac_address m;
+        for (int i = 5; i >= 0; --i) {
+            m.bytes[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v & 0xff);
+            v >>= 8;
+        }
+        return m;
+    }
     // Inline: every frame is classified (CT marker, CT-ID) and compared at every hop.
     std::uint64_t to_u64() const {
         return (std::uint64_t{bytes[0]} << 40) | (std::uint64_t{bytes[1]} << 32) | (std::uint64_t{bytes[2]} << 24) |
                (std::uint64_t{bytes[3]} << 16) | (std::uint64_t{bytes[4]} << 8) | std::uint64_t{bytes[5]};
     }
-    static mac_address critical(std::uint32_t ct_marker, std::uint16_t ct_id);
+    static mac_address critical(std::uint32_t ct_marker, std::uint16_t ct_id) {
+        return from_u64((static_cast<std::uint64_t>(ct_marker) << 16) | ct_id);
+    }
     static mac_address broadcast() { return from_u64(0xffffffffffffULL); }
 
     std::uint32_t marker_field() const { return static_cast<std::uint32_t>(to_u64() >> 16); }
