@@ -1,5 +1,7 @@
 #include "ttethernet/core/frame.h"
 
+#include <new>
+
 namespace tte {
 
 const char* to_string(traffic_class c) {
@@ -25,7 +27,9 @@ frame_ref frame_pool::acquire() {
     }
     frame* f = free_.back();
     free_.pop_back();
-    *f = frame{};
+    // Built in place: `*f = frame{}` builds a temporary on the stack and copies it in, and
+    // the copy's wide loads cannot be forwarded from the temporary's stores (a stall per frame).
+    f = new (f) frame{};
     f->owner_ = this;
     ++live_;
     return frame_ref(f);
