@@ -166,9 +166,10 @@ void calendar::run() {
     while (!heap_.empty() && heap_.front().at <= now) fire_head();
     // Ahead: only while no other process is runnable now (it could touch the network at
     // this instant), and only before the kernel's next activity and the end of the run.
-    if (ahead_limit_ > now && !heap_.empty() && !targets_[heap_.front().id].external &&
-        !sc_core::sc_pending_activity_at_current_time()) {
-        // (The kernel answers its maximum time when nothing is pending: compare unsigned.)
+    if (ahead_limit_ > now && !heap_.empty() && !targets_[heap_.front().id].external) {
+        // Zero when some process is runnable or notified at this instant (then the horizon
+        // is now and nothing runs ahead); the kernel answers its maximum time when nothing
+        // is pending at all: compare unsigned.
         const std::uint64_t to_next = sc_core::sc_time_to_pending_activity().value();
         const auto room = static_cast<std::uint64_t>(ahead_limit_ - now);
         const ps_t horizon = to_next < room ? now + static_cast<ps_t>(to_next) : ahead_limit_;
