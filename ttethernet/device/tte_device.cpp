@@ -122,43 +122,50 @@ void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t ind
 }
 
 // A binary min-heap on (local, seq) with std::make_heap's layout (step_clock rebuilds it so).
-void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot) {
-    std::size_t i = heap_.size();
-    heap_.emplace_back();
-    while (i > 0) {
-        const std::size_t parent = (i - 1) / 2;
-        const entry& up = heap_[parent];
-        if (up.local < local || (up.local == local && up.seq < seq)) break;
-        heap_[i] = up;
-        i = parent;
-    }
+namespace {
+bool before(ps_t local, std::uint64_t seq, ps_t other_local, std::uint64_t other_seq) {
+    return local != other_local ? local < other_local : seq < other_seq;
+}
+} // namespace
+
+void tte_device::place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot) {
     entry& e = heap_[i];
     e.local = local;
     e.seq = seq;
     e.slot = slot;
 }
 
+void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot) {
+    std::size_t i = heap_.size();
+    heap_.emplace_back();
+    while (i > 0) {
+        const std::size_t parent = (i - 1) / 2;
+        const entry& up = heap_[parent];
+        if (before(up.local, up.seq, local, seq)) break;
+        heap_[i] = up;
+        i = parent;
+    }
+    place_entry(i, local, seq, slot);
+}
+
 std::uint32_t tte_device::pop_entry() {
     const std::uint32_t slot = heap_.front().slot;
     const std::size_t n = heap_.size() - 1;   // entries left
     if (n > 0) {
+        // The last entry goes down from the root along the earlier children.
         const ps_t local = heap_[n].local;
         const std::uint64_t seq = heap_[n].seq;
         const std::uint32_t last_slot = heap_[n].slot;
         std::size_t i = 0;
-        for (;;) {
-            std::size_t child = 2 * i + 1;
-            if (child >= n) break;
-            if (child + 1 < n && later{}(heap_[child], heap_[child + 1])) ++child;
+        for (std::size_t child = 1; child < n; child = 2 * i + 1) {
+            if (child + 1 < n && before(heap_[child + 1].local, heap_[child + 1].seq, heap_[child].local, heap_[child].seq))
+                ++child;
             const entry& c = heap_[child];
-            if (local < c.local || (local == c.local && seq < c.seq)) break;
+            if (before(local, seq, c.local, c.seq)) break;
             heap_[i] = c;
             i = child;
         }
-        entry& e = heap_[i];
-        e.local = local;
-        e.seq = seq;
-        e.slot = last_slot;
+        place_entry(i, local, seq, last_slot);
     }
     heap_.pop_back();
     return slot;

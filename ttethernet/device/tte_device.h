@@ -158,6 +158,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     };
     void serve_actions();
     void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot);
+    void place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot);
     std::uint32_t pop_entry();   // the earliest entry's slot
     void arm_actions();
     void on_base_action(ps_t local_time, action& a);
