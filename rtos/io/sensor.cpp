@@ -36,18 +36,20 @@ void sensor::arm() {
     // Armed early for a far sample (early_arm_instant); a wake-up before the sample's local
     // time arms again (sample()).
     const ps_t now = now_ps();
-    const ps_t at = std::max(clock_.sim_at(next_local_), now);
+    const ps_t at = sample_due(now);
     if (armed_in_time(armed_, at, now)) return;
     due_.cancel();
     armed_ = early_arm_instant(at, now, clock_);
     due_.notify(to_sc(armed_ - now));
 }
 
+ps_t sensor::sample_due(ps_t now) const { return std::max(clock_.sim_at(next_local_), now); }
+
 void sensor::clock_changed() { arm(); }
 
 bool sensor::follow_clock() const {
     const ps_t now = now_ps();
-    return armed_in_time(armed_, std::max(clock_.sim_at(next_local_), now), now);
+    return armed_in_time(armed_, sample_due(now), now);
 }
 
 void sensor::sample() {

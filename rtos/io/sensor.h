@@ -60,6 +60,7 @@ class sensor : public sc_core::sc_module {
     void start_of_simulation() override;
     void sample();
     void arm();
+    ps_t sample_due(ps_t now) const;   // simulation instant of the next sample, >= now
     void b_transport(tlm::tlm_generic_payload& gp, sc_core::sc_time& delay);
     unsigned int transport_dbg(tlm::tlm_generic_payload& gp);
     unsigned int copy_registers(tlm::tlm_generic_payload& gp);

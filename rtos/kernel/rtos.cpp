@@ -368,25 +368,27 @@ int rtos::pick() const {
 namespace {
 constexpr ps_t nothing_due = std::numeric_limits<ps_t>::max();   // rtos::never
 
-// Arm `e` for `due` (nothing_due: none) unless it is armed in time already; `armed` is the
-// instant it is armed for (-1: none). An event armed early (early_arm_instant) or for an
-// instant that a clock correction has moved later stays: its wake-up finds nothing due and
-// arms again from there.
+// An event armed at `armed` (-1: none) for `due` (nothing_due: none) can stay as it is: it
+// fires in time (an event armed early, early_arm_instant, or for an instant that a clock
+// correction has moved later, wakes the kernel, which finds nothing due and arms again), or
+// nothing is due and it is not pending.
+bool stays_armed(ps_t armed, ps_t due, ps_t now) {
+    return due == nothing_due ? armed <= now : armed_in_time(armed, due, now);
+}
+
+// Arm `e` for `due` unless it can stay as it is; `armed` follows.
 void arm_for(sc_core::sc_event& e, ps_t& armed, ps_t due, ps_t now, const pe_clock& clock) {
-    if (armed >= 0 && armed <= now) armed = -1;   // it has fired
+    if (stays_armed(armed, due, now)) {
+        if (armed <= now) armed = -1;   // it has fired, or was not armed
+        return;
+    }
+    e.cancel();
     if (due == nothing_due) {
-        if (armed >= 0) e.cancel();
         armed = -1;
         return;
     }
-    if (armed_in_time(armed, due, now)) return;
-    e.cancel();
     armed = early_arm_instant(due, now, clock);
     e.notify(to_sc(armed - now));
-}
-// arm_for would leave the event as it is.
-bool stays_armed(ps_t armed, ps_t due, ps_t now) {
-    return due == nothing_due ? armed <= now : armed_in_time(armed, due, now);
 }
 } // namespace
 
