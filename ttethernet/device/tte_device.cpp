@@ -317,7 +317,9 @@ void tte_device::step_clock(ps_t delta, const char* why) {
             e.local += delta;
             moved = true;
         }
-    if (moved) std::make_heap(heap_.begin(), heap_.end(), later{});
+    if (moved)   // std::make_heap builds a max-heap: the latest entry is its greatest
+        std::make_heap(heap_.begin(), heap_.end(),
+                       [](const entry& a, const entry& b) { return before(b.local, b.seq, a.local, a.seq); });
     if (observer_) observer_->on_clock_step(index_, delta, why, now_ps());
     arm_actions();
     clock_changed();

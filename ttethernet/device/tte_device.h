@@ -151,11 +151,6 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
         std::uint64_t epoch = 0;   // actions of an earlier life (before a failure) are void
         action act;
     };
-    struct later {
-        bool operator()(const entry& a, const entry& b) const {
-            return a.local != b.local ? a.local > b.local : a.seq > b.seq;
-        }
-    };
     void serve_actions();
     void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot);
     void place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot);
