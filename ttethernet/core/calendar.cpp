@@ -48,10 +48,19 @@ std::size_t calendar::earliest_child(std::size_t i) const {
     const std::size_t n = heap_.size();
     const std::size_t first = arity * i + 1;
     if (first >= n) return npos;
-    const std::size_t end = first + arity < n ? first + arity : n;
+    const key* h = heap_.data();
+    if (first + arity <= n) {
+        // Four children (every node but the last parent): a tournament of index arithmetic,
+        // no branch. Keys never tie (each has its own sequence number), so any order of
+        // comparison finds the same child.
+        static_assert(arity == 4);
+        const std::size_t a = first + before(h[first + 1], h[first]);
+        const std::size_t b = first + 2 + before(h[first + 3], h[first + 2]);
+        return before(h[b], h[a]) ? b : a;
+    }
     std::size_t child = first;
-    for (std::size_t c = first + 1; c < end; ++c)
-        if (before(heap_[c], heap_[child])) child = c;
+    for (std::size_t c = first + 1; c < n; ++c)
+        if (before(h[c], h[child])) child = c;
     return child;
 }
 

@@ -51,10 +51,22 @@ struct eth_protocol {
 using eth_initiator_socket = tlm::tlm_initiator_socket<32, eth_protocol>;
 using eth_target_socket = tlm::tlm_target_socket<32, eth_protocol>;
 
+// A receiver's own entry point for b_transport, for its sender to call without the socket.
+// Why: a call through the socket is virtual through sc_interface's virtual base; it reads
+// the receiver's object at two places (its vtable pointers) besides the fields the
+// transport itself uses. In a large network each of those is a cache miss, twice per hop.
+// The same function runs either way.
+struct eth_direct {
+    void (*fn)(void* self, eth_transaction& txn) = nullptr;
+    void* self = nullptr;
+};
+
 // Receiving side of a wire: only b_transport is meaningful. (The TLM convenience sockets
 // assume the generic payload's memory manager, so we bind the interfaces directly.)
 class eth_receiver_if : public tlm::tlm_fw_transport_if<eth_protocol> {
   public:
+    // The receiver's entry point for direct calls; none by default (b_transport only).
+    virtual eth_direct direct() { return {}; }
     tlm::tlm_sync_enum nb_transport_fw(eth_transaction&, tlm::tlm_phase&, sc_core::sc_time&) override {
         return tlm::TLM_COMPLETED;
     }
@@ -70,5 +82,23 @@ class eth_sender_if : public tlm::tlm_bw_transport_if<eth_protocol> {
     }
     void invalidate_direct_mem_ptr(sc_dt::uint64, sc_dt::uint64) override {}
 };
+
+// Hands `txn` to the receiver: by its direct entry point when it has one, else by the socket.
+template <typename Socket>
+inline void transport(const eth_direct& d, Socket& socket, eth_transaction& txn) {
+    if (d.fn) {
+        d.fn(d.self, txn);
+        return;
+    }
+    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+    socket->b_transport(txn, zero);
+}
+
+// The direct entry point of a bound initiator socket's peer (after binding, e.g. in
+// end_of_elaboration); an empty one when the peer has none, and transport() uses the socket.
+inline eth_direct direct_peer(tlm::tlm_fw_transport_if<eth_protocol>* peer) {
+    auto* receiver = dynamic_cast<eth_receiver_if*>(peer);
+    return receiver ? receiver->direct() : eth_direct{};
+}
 
 } // namespace tte

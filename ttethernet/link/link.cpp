@@ -9,7 +9,9 @@ link_half::link_half(sc_core::sc_module_name name, const link_params& p)
     out.bind(static_cast<eth_sender_if&>(*this));
 }
 
-void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
+void link_half::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) { accept(txn); }
+
+void link_half::accept(eth_transaction& txn) {
     if (txn.command == eth_command::abort) {
         // Preemption: the frame is cut; its remaining bits never reach the peer.
         for (std::size_t i = flight_.size(); i-- > 0;) {
@@ -50,8 +52,7 @@ void link_half::deliver() {
             }
             continue;
         }
-        sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
-        out->b_transport(f.txn, zero);
+        transport(out_direct_, out, f.txn);
     }
     arm_head();
 }

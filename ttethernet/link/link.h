@@ -58,6 +58,11 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
         eth_transaction txn;
     };
     void b_transport(eth_transaction& txn, sc_core::sc_time& delay) override;
+    void accept(eth_transaction& txn);   // b_transport's work, also the direct entry point
+    eth_direct direct() override {
+        return {[](void* self, eth_transaction& txn) { static_cast<link_half*>(self)->accept(txn); }, this};
+    }
+    void end_of_elaboration() override { out_direct_ = direct_peer(out.operator->()); }
     void deliver();
     void arm_head();
 
@@ -72,6 +77,7 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     random_stream* corrupt_rng_ = nullptr;
     std::uint32_t corrupt_ppm_ = 0;
     bool corrupts();
+    eth_direct out_direct_;   // the receiving port's entry point (see eth_direct)
     ring<in_flight> flight_;
     timer head_arrives_;
     std::uint64_t activations_ = 0;

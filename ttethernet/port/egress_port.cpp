@@ -266,8 +266,7 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
         q.last_start = now;
     }
     eth_transaction txn{eth_command::start, f, now};
-    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
-    tx->b_transport(txn, zero);
+    transport(tx_direct_, tx, txn);
     if (observer_) observer_->on_transmit(id_, *f, now, now + wire);
     current_ = std::move(f);
     if (has_pending()) arm(busy_until_);
@@ -275,8 +274,7 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
 
 void egress_port::preempt(ps_t now) {
     eth_transaction txn{eth_command::abort, current_, current_first_};
-    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
-    tx->b_transport(txn, zero);
+    transport(tx_direct_, tx, txn);
     if (observer_) observer_->on_abort(id_, *current_, current_first_, now);
     // The aborted frame goes back to the head of its queue and is sent again whole.
     switch (current_from_) {
@@ -300,7 +298,9 @@ void egress_port::preempt(ps_t now) {
     busy_until_ = now + timing_.bytes(ifg_bytes);
 }
 
-void egress_port::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) {
+void egress_port::b_transport(eth_transaction& txn, sc_core::sc_time& /*delay*/) { accept(txn); }
+
+void egress_port::accept(eth_transaction& txn) {
     const ps_t now = now_ps();
     const ps_t first_bit = now - timing_.wire(txn.frame->size);
     if (observer_) observer_->on_receive(id_, *txn.frame, first_bit, now);

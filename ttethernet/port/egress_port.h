@@ -108,6 +108,11 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     ps_t free_until(ps_t now, ps_t& resume);
     // The link delivers a frame at its last bit.
     void b_transport(eth_transaction& txn, sc_core::sc_time& delay) override;
+    void accept(eth_transaction& txn);   // b_transport's work, also the direct entry point
+    eth_direct direct() override {
+        return {[](void* self, eth_transaction& txn) { static_cast<egress_port*>(self)->accept(txn); }, this};
+    }
+    void end_of_elaboration() override { tx_direct_ = direct_peer(tx.operator->()); }
     // A PCF leaving: add its residence time in this device and the static delay of the
     // outgoing link (wire time + propagation) to its transparent clock (as6802.md §3.2).
     void stamp_transparent_clock(frame& f, ps_t now) const;
@@ -137,6 +142,7 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     ring<frame_ref> be_q_;
     std::uint64_t arrivals_ = 0;
 
+    eth_direct tx_direct_;       // the outgoing link's entry point (see eth_direct)
     ps_t busy_until_ = 0;        // transmitter free again (after the IFG)
     frame_ref current_;          // frame in transmission (for preemption)
     source current_from_ = source::none;
