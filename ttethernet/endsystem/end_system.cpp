@@ -15,12 +15,14 @@ end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_
     be_seq_.assign(p.be_flows.size(), 0);
     for (const auto& f : p.be_flows)
         be_rng_.emplace_back(p.seed, std::string(basename()) + "/be/" + std::to_string(f.flow));
-    tt_rx_cfg_ = p.tt_receive;
-    rc_rx_cfg_ = p.rc_receive;
-    std::sort(tt_rx_cfg_.begin(), tt_rx_cfg_.end(), [](auto& a, auto& b) { return a.id < b.id; });
-    std::sort(rc_rx_cfg_.begin(), rc_rx_cfg_.end(), [](auto& a, auto& b) { return a.id < b.id; });
-    for (const auto& r : tt_rx_cfg_) tt_rx_.emplace_back(r.period, r.window_start, r.window_end);
-    for (const auto& r : rc_rx_cfg_) rc_rx_.emplace_back(r.min_gap);
+    std::vector<es_tt_receive> tt_rx = p.tt_receive;
+    std::vector<es_rc_receive> rc_rx = p.rc_receive;
+    std::sort(tt_rx.begin(), tt_rx.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    std::sort(rc_rx.begin(), rc_rx.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    tt_rx_ids_ = ct_id_index(tt_rx, [](const es_tt_receive& r) { return r.id; });
+    rc_rx_ids_ = ct_id_index(rc_rx, [](const es_rc_receive& r) { return r.id; });
+    for (const auto& r : tt_rx) tt_rx_.emplace_back(r.period, r.window_start, r.window_end);
+    for (const auto& r : rc_rx) rc_rx_.emplace_back(r.min_gap);
     for (const auto& rc : params_.rc_send) rc_queue_.push_back(port(rc.port).add_rc_queue(rc.bag, rc.priority, rc.capacity));
 }
 
@@ -193,15 +195,14 @@ void end_system::receive(std::uint16_t port_index, frame_ref f, ps_t /*first_bit
         // Local time of arrival: only TT acceptance and RC policing read it (not best effort).
         const ps_t local = clock_.local_at(last_bit);
         const std::uint16_t id = f->dst.ct_id_field();
-        const auto id_of = [](const auto& c) { return c.id; };
-        if (const int tt = find_by_id(tt_rx_cfg_, id, id_of); tt >= 0) {
+        if (const int tt = tt_rx_ids_.find(id); tt >= 0) {
             std::int64_t period = 0;
             if (const auto why = tt_rx_[static_cast<std::size_t>(tt)].accept(local, period))
                 return drop(port_index, *f, *why);
             deliver(*f, last_bit);
             return;
         }
-        if (const int rc = find_by_id(rc_rx_cfg_, id, id_of); rc >= 0) {
+        if (const int rc = rc_rx_ids_.find(id); rc >= 0) {
             if (!rc_rx_[static_cast<std::size_t>(rc)].accept(local)) return drop(port_index, *f, drop_reason::rc_policing);
             deliver(*f, last_bit);
             return;

@@ -120,10 +120,9 @@ class end_system : public tte_device {
     std::int64_t tt_epoch_ = 0;                  // TT dispatch actions of an older plan are void
     std::vector<int> rc_queue_;                  // port queue index per RC VL
     std::vector<random_stream> be_rng_;
-    // Receive state, sorted by CT-ID for binary search.
-    std::vector<es_tt_receive> tt_rx_cfg_;   // sorted by CT-ID, parallel to tt_rx_
+    // Receive state per received VL, in CT-ID order; the index finds a CT-ID's entry.
+    ct_id_index tt_rx_ids_, rc_rx_ids_;
     std::vector<tt_acceptance> tt_rx_;
-    std::vector<es_rc_receive> rc_rx_cfg_;   // sorted by CT-ID, parallel to rc_rx_
     std::vector<rc_policer> rc_rx_;
     struct babble_state {
         traffic_class cls = traffic_class::tt;

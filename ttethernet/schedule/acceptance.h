@@ -47,11 +47,26 @@ class rc_policer {
     ps_t last_accept_ = INT64_MIN;
 };
 
-// Index of the element whose `id_of(e)` equals `id` in a vector sorted by it, or -1.
-template <typename T, typename IdOf>
-int find_by_id(const std::vector<T>& sorted, std::uint16_t id, IdOf id_of) {
-    auto it = std::lower_bound(sorted.begin(), sorted.end(), id, [&](const T& e, std::uint16_t v) { return id_of(e) < v; });
-    return it != sorted.end() && id_of(*it) == id ? static_cast<int>(it - sorted.begin()) : -1;
-}
+// The CT-IDs of a VL table sorted by CT-ID, kept apart from the table: find(id) is the index
+// of the entry with that CT-ID, or -1. Every critical frame a device receives is looked up;
+// a binary search over 2-byte keys stays within a few cache lines, where one over the
+// table's entries (each with its egress list) reads a line per probe — a dozen cold lines
+// per frame in the core switch of a large network.
+class ct_id_index {
+  public:
+    ct_id_index() = default;
+    template <typename T, typename IdOf>
+    ct_id_index(const std::vector<T>& sorted, IdOf id_of) {
+        ids_.reserve(sorted.size());
+        for (const T& e : sorted) ids_.push_back(id_of(e));
+    }
+    int find(std::uint16_t id) const {
+        const auto it = std::lower_bound(ids_.begin(), ids_.end(), id);
+        return it != ids_.end() && *it == id ? static_cast<int>(it - ids_.begin()) : -1;
+    }
+
+  private:
+    std::vector<std::uint16_t> ids_;
+};
 
 } // namespace tte

@@ -12,6 +12,8 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
       pipeline_head_(this, [](void* self) { static_cast<tte_switch*>(self)->release_delayed(); }) {
     std::sort(params_.tt.begin(), params_.tt.end(), [](auto& a, auto& b) { return a.id < b.id; });
     std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
+    tt_ids_ = ct_id_index(params_.tt, [](const sw_tt_vl& vl) { return vl.id; });
+    rc_ids_ = ct_id_index(params_.rc, [](const sw_rc_vl& vl) { return vl.id; });
     for (const auto& vl : params_.tt) tt_state_.emplace_back(vl.period, vl.window_start, vl.window_end);
     for (const auto& vl : params_.rc) rc_state_.push_back({rc_policer(vl.min_gap), {}});
     for (const auto& [mac, port] : params_.static_table) learn(mac, port);
@@ -36,10 +38,9 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
     // Local time of arrival: only TT acceptance and RC policing read it (not best effort).
     const ps_t local = clock_.local_at(last_bit);
     const std::uint16_t id = f->dst.ct_id_field();
-    const auto id_of = [](const auto& vl) { return vl.id; };
-    if (const int tt = find_by_id(params_.tt, id, id_of); tt >= 0)
+    if (const int tt = tt_ids_.find(id); tt >= 0)
         return receive_tt(static_cast<std::size_t>(tt), in_port, std::move(f), local);
-    if (const int rc = find_by_id(params_.rc, id, id_of); rc >= 0)
+    if (const int rc = rc_ids_.find(id); rc >= 0)
         return receive_rc(static_cast<std::size_t>(rc), in_port, std::move(f), local);
     drop(in_port, *f, drop_reason::unknown_ct_id);
 }
@@ -98,16 +99,21 @@ void tte_switch::forward_be(std::uint16_t in_port, frame_ref f) {
 
 int tte_switch::learned_port(const mac_address& m) const {
     const std::uint64_t key = m.to_u64();
-    auto it = std::lower_bound(mac_table_.begin(), mac_table_.end(), key, [](auto& e, std::uint64_t k) { return e.first < k; });
-    return it != mac_table_.end() && it->first == key ? it->second : -1;
+    const auto it = std::lower_bound(mac_keys_.begin(), mac_keys_.end(), key);
+    return it != mac_keys_.end() && *it == key ? mac_ports_[static_cast<std::size_t>(it - mac_keys_.begin())] : -1;
 }
 
 void tte_switch::learn(const mac_address& m, std::uint16_t port) {
     if (m.is_multicast()) return;
     const std::uint64_t key = m.to_u64();
-    auto it = std::lower_bound(mac_table_.begin(), mac_table_.end(), key, [](auto& e, std::uint64_t k) { return e.first < k; });
-    if (it != mac_table_.end() && it->first == key) it->second = port;
-    else mac_table_.insert(it, {key, port});
+    const auto it = std::lower_bound(mac_keys_.begin(), mac_keys_.end(), key);
+    const auto i = it - mac_keys_.begin();
+    if (it != mac_keys_.end() && *it == key) {
+        mac_ports_[static_cast<std::size_t>(i)] = port;
+        return;
+    }
+    mac_keys_.insert(it, key);
+    mac_ports_.insert(mac_ports_.begin() + i, port);
 }
 
 } // namespace tte

@@ -80,7 +80,11 @@ class tte_switch : public tte_device {
     };
     ring<delayed> pipeline_;
     timer pipeline_head_;
-    std::vector<std::pair<std::uint64_t, std::uint16_t>> mac_table_;   // sorted by MAC
+    ct_id_index tt_ids_, rc_ids_;   // of params_.tt and params_.rc
+    // The learned (or static) MAC table: MACs sorted, and the port of each. Apart, so that
+    // the search of every best-effort frame reads only keys.
+    std::vector<std::uint64_t> mac_keys_;
+    std::vector<std::uint16_t> mac_ports_;
 };
 
 } // namespace tte
