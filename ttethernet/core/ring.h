@@ -2,8 +2,9 @@
 // A growable FIFO ring buffer. Unlike std::deque it keeps its storage when drained, so a
 // queue on the frame path stops allocating once it has reached its working size.
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <utility>
-#include <vector>
 
 namespace tte {
 
@@ -19,12 +20,12 @@ class ring {
     const T& operator[](std::size_t i) const { return buf_[index(i)]; }
 
     void push_back(T v) {
-        if (size_ == buf_.size()) grow();
+        if (size_ == capacity()) grow();
         buf_[index(size_)] = std::move(v);
         ++size_;
     }
     void push_front(T v) {
-        if (size_ == buf_.size()) grow();
+        if (size_ == capacity()) grow();
         head_ = (head_ - 1) & mask_;
         buf_[head_] = std::move(v);
         ++size_;
@@ -32,7 +33,7 @@ class ring {
     T pop_front() {
         T v = std::move(buf_[head_]);
         buf_[head_] = T{};
-        head_ = index(1);
+        head_ = static_cast<std::uint32_t>(index(1));
         --size_;
         return v;
     }
@@ -50,19 +51,22 @@ class ring {
 
   private:
     // The capacity is a power of two (8, then doubling), so wrapping is a mask, not a
-    // division: every frame goes through several rings on each hop.
+    // division: every frame goes through several rings on each hop. 24 bytes: a port holds
+    // several rings among the fields it reads for every frame.
+    std::size_t capacity() const { return buf_ ? std::size_t{mask_} + 1 : 0; }
     std::size_t index(std::size_t i) const { return (head_ + i) & mask_; }
     void grow() {
-        std::vector<T> bigger(buf_.empty() ? 8 : buf_.size() * 2);
+        const std::size_t n = buf_ ? capacity() * 2 : 8;
+        std::unique_ptr<T[]> bigger(new T[n]);
         for (std::size_t i = 0; i < size_; ++i) bigger[i] = std::move((*this)[i]);
         buf_ = std::move(bigger);
-        mask_ = buf_.size() - 1;
+        mask_ = static_cast<std::uint32_t>(n - 1);
         head_ = 0;
     }
-    std::vector<T> buf_;
-    std::size_t mask_ = 0;
-    std::size_t head_ = 0;
-    std::size_t size_ = 0;
+    std::unique_ptr<T[]> buf_;
+    std::uint32_t mask_ = 0;
+    std::uint32_t head_ = 0;
+    std::uint32_t size_ = 0;
 };
 
 } // namespace tte

@@ -30,9 +30,11 @@ const char* to_string(integration_policy p) {
 
 egress_port::egress_port(sc_core::sc_module_name name, const port_params& p, port_id id, frame_receiver& owner,
                          const local_clock& clock, bool source_port)
-    : sc_core::sc_module(name), tx("tx"), rx("rx"), params_(p), id_(id), owner_(owner), clock_(clock),
-      source_port_(source_port), timing_(p.rate_bps),
-      wake_(this, [](void* self) { static_cast<egress_port*>(self)->service(); }) {
+    : sc_core::sc_module(name), tx("tx"), rx("rx"), source_port_(source_port), policy_(p.policy),
+      blocks_for_tt_(p.policy == integration_policy::timely_block && !p.tt_slots.empty()),
+      wake_(this, [](void* self) { static_cast<egress_port*>(self)->service(); }), timing_(p.rate_bps),
+      margin_(p.timely_block_margin), pcf_capacity_(p.pcf_capacity), be_capacity_(p.be_capacity), clock_(clock),
+      owner_(owner), id_(id), params_(p) {
     tx.bind(static_cast<eth_sender_if&>(*this));
     rx.bind(static_cast<eth_receiver_if&>(*this));
 }
@@ -49,7 +51,7 @@ void egress_port::send_tt(frame_ref f) {
 
 bool egress_port::enqueue_pcf(frame_ref f) {
     if (down_) return true;   // taken and gone: the device reports nothing while it is down
-    if (pcf_q_.size() >= params_.pcf_capacity) return false;
+    if (pcf_q_.size() >= pcf_capacity_) return false;
     pcf_q_.push_back(std::move(f));
     try_start();
     return true;
@@ -96,7 +98,7 @@ bool egress_port::enqueue_rc(int queue, frame_ref f) {
 
 bool egress_port::enqueue_be(frame_ref f) {
     if (down_) return true;
-    if (be_q_.size() >= params_.be_capacity) return false;
+    if (be_q_.size() >= be_capacity_) return false;
     be_q_.push_back(std::move(f));
     try_start();
     return true;
@@ -115,7 +117,7 @@ void egress_port::service() {
 
 ps_t egress_port::free_until(ps_t now, ps_t& resume) {
     resume = never;
-    if (params_.policy != integration_policy::timely_block || params_.tt_slots.empty()) return never;
+    if (!blocks_for_tt_) return never;
     // The first reservation that has not ended stays the same until it ends (the clock being
     // monotone): reuse it. Inside it (local time >= its start, i.e. now >= its sim start)
     // there is no room at all.
@@ -153,7 +155,7 @@ void egress_port::try_start() {
     if (now < busy_until_) {
         const bool lower_in_progress =
             current_ && current_from_ != source::tt && now < current_last_bit_;
-        if (params_.policy == integration_policy::preemption && !tt_q_.empty() && lower_in_progress) {
+        if (policy_ == integration_policy::preemption && !tt_q_.empty() && lower_in_progress) {
             preempt(now);
         }
         arm(busy_until_);
@@ -167,7 +169,7 @@ void egress_port::try_start() {
 
     ps_t resume = never;
     const ps_t gap_end = free_until(now, resume);
-    const ps_t margin = params_.timely_block_margin;
+    const ps_t margin = margin_;
     auto fits = [&](const frame_ref& f) {
         return gap_end == never || now + transmitter_busy(f->size) + margin <= gap_end;
     };
@@ -183,7 +185,7 @@ void egress_port::try_start() {
     }
     // RC: the eligible queue head with the best (priority, arrival order) that fits.
     int best = -1;
-    for (std::size_t w = 0; w < rc_waiting_.size(); ++w) {
+    for (std::size_t w = 0; rc_waiting_count_ > 0 && w < rc_waiting_.size(); ++w) {
         for (std::uint64_t bits = rc_waiting_[w]; bits != 0; bits &= bits - 1) {
             const std::size_t i = w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits));
             const rc_queue& q = rc_[i];

@@ -120,48 +120,55 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     // How long a frame occupies the transmitter: the frame, then the inter-frame gap.
     ps_t transmitter_busy(std::uint32_t frame_bytes) const;
 
-    port_params params_;
-    port_id id_;
-    frame_receiver& owner_;
-    const local_clock& clock_;
-    bool source_port_;
-    wire_timing timing_;
-    bool down_ = false;
-    network_observer* observer_ = nullptr;
-
-    ring<frame_ref> tt_q_;
-    ring<frame_ref> pcf_q_;
-    std::vector<rc_queue> rc_;
-    // Bit i set while rc_[i] holds a frame: arbitration visits only those queues, in index
-    // order as before (a port of a large switch carries many RC VLs, mostly idle ones, and
-    // each rc_queue is a cache line of its own).
-    std::vector<std::uint64_t> rc_waiting_;
-    std::uint32_t rc_waiting_count_ = 0;
-    void rc_push(std::size_t queue, rc_entry e, bool front);
-    rc_entry rc_pop(std::size_t queue);
-    ring<frame_ref> be_q_;
-    std::uint64_t arrivals_ = 0;
-
-    eth_direct tx_direct_;       // the outgoing link's entry point (see eth_direct)
-    ps_t busy_until_ = 0;        // transmitter free again (after the IFG)
-    frame_ref current_;          // frame in transmission (for preemption)
-    source current_from_ = source::none;
-    int current_rc_ = -1;
-    ps_t current_first_ = 0;
-    ps_t current_last_bit_ = 0;
-    std::uint64_t current_tc_before_ = 0;   // PCF transparent clock before this transmission
-
     // The next TT reservation in simulation time, as free_until() found it: valid while the
     // clock is unchanged and until the reservation ends (every frame asks for it).
     struct next_reservation {
         std::uint64_t clock_version = ~std::uint64_t{0};
         ps_t start = 0, end = -1;   // sim time of its first instant and of its end
     };
-    next_reservation next_tt_;
+    void rc_push(std::size_t queue, rc_entry e, bool front);
+    rc_entry rc_pop(std::size_t queue);
 
+    // What a frame's visit reads, together and from the start of a cache line: in a large
+    // network every line of a port is a cache miss at each visit (5 lines; they were 8,
+    // among the parameters and rarely used state).
+    alignas(64) ps_t busy_until_ = 0;   // transmitter free again (after the IFG)
+    ps_t current_first_ = 0;
+    ps_t current_last_bit_ = 0;
+    frame_ref current_;                 // frame in transmission (for preemption)
+    source current_from_ = source::none;
+    bool down_ = false;
+    bool source_port_;
+    integration_policy policy_;         // params_.policy
+    bool blocks_for_tt_;                // timely block with TT reservations: free_until has work
+    std::uint32_t rc_waiting_count_ = 0;
+    int current_rc_ = -1;
+    eth_direct tx_direct_;              // the outgoing link's entry point (see eth_direct)
     timer wake_;
+    ring<frame_ref> tt_q_;
+    ring<frame_ref> pcf_q_;
+    ring<frame_ref> be_q_;
+    next_reservation next_tt_;
+    wire_timing timing_;
+    ps_t margin_;                       // params_.timely_block_margin
+    std::uint32_t pcf_capacity_, be_capacity_;
+    const local_clock& clock_;
+    network_observer* observer_ = nullptr;
+    frame_receiver& owner_;
+    port_id id_;
+    std::uint64_t arrivals_ = 0;
     std::uint64_t activations_ = 0;
     std::uint64_t transmissions_ = 0;
+    // Bit i set while rc_[i] holds a frame: arbitration visits only those queues, in index
+    // order as before (a port of a large switch carries many RC VLs, mostly idle ones, and
+    // each rc_queue is a cache line of its own).
+    std::vector<std::uint64_t> rc_waiting_;
+    std::vector<rc_queue> rc_;
+
+    // Read rarely: the TT reservations (free_until, when next_tt_ has passed), the rest at
+    // elaboration and for PCFs.
+    port_params params_;
+    std::uint64_t current_tc_before_ = 0;   // PCF transparent clock before this transmission
 };
 
 } // namespace tte
