@@ -170,11 +170,12 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void clock_changed();
     void tell_clock_listeners();
 
-    std::vector<clock_listener> clock_listeners_;
+    // Read for every action and frame, after clock_ and observer_ (in a large network each
+    // line of a device is a cache miss at each visit: these take four).
     std::uint16_t index_;
     bool end_system_;
+    bool powered_ = false;
     frame_pool& pool_;
-    mac_address mac_;
     std::vector<std::unique_ptr<egress_port>> ports_;
     std::vector<entry> heap_;
     std::vector<pending> slots_;
@@ -182,11 +183,13 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t seq_ = 0;
     std::uint64_t epoch_ = 0;
     timer action_due_;
-    timer clock_news_;   // external: tells the clock listeners
     ps_t armed_local_ = -1;
     std::uint64_t activations_ = 0;
+    std::unique_ptr<sync_role> role_;
 
-    bool powered_ = false;
+    mac_address mac_;
+    std::vector<clock_listener> clock_listeners_;
+    timer clock_news_;   // external: tells the clock listeners
     bool lived_ = false;   // powered on before: the next power-on is a restart
     ps_t power_on_at_ = 0;
     role_factory make_role_ = nullptr;
@@ -197,7 +200,6 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
         ps_t offset = 0;
     } pcf_fault_;
     sc_core::sc_event power_event_;
-    std::unique_ptr<sync_role> role_;
     sync_params sync_;
     pcf_config pcf_;
     std::array<std::uint64_t, 32> timer_generation_{};

@@ -66,21 +66,25 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
     void deliver();
     void arm_head();
 
-    link_params params_;
+    bool corrupts();
+
+    // What every frame reads, in two cache lines from a line's start (a large network
+    // misses each line at each visit).
+    alignas(64) ring<in_flight> flight_;
+    timer head_arrives_;
+    eth_direct out_direct_;   // the receiving port's entry point (see eth_direct)
     wire_timing timing_;
+    link_params params_;
+    std::uint64_t activations_ = 0;
+    bool down_ = false;
+    std::uint32_t corrupt_every_ = 0, corrupt_count_ = 0;
+    random_stream* corrupt_rng_ = nullptr;
+
+    std::uint32_t corrupt_ppm_ = 0;
     network_observer* observer_ = nullptr;
     port_id sender_;
     network_observer* rx_observer_ = nullptr;
     port_id receiver_;
-    bool down_ = false;
-    std::uint32_t corrupt_every_ = 0, corrupt_count_ = 0;
-    random_stream* corrupt_rng_ = nullptr;
-    std::uint32_t corrupt_ppm_ = 0;
-    bool corrupts();
-    eth_direct out_direct_;   // the receiving port's entry point (see eth_direct)
-    ring<in_flight> flight_;
-    timer head_arrives_;
-    std::uint64_t activations_ = 0;
 };
 
 class link : public sc_core::sc_module {
