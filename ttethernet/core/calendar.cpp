@@ -27,8 +27,8 @@ calendar::calendar(sc_core::sc_module_name name) : sc_core::sc_module(name) {
     dont_initialize();
 }
 
-std::uint32_t calendar::add_timer(void* owner, callback fn) {
-    targets_.push_back({fn, owner});
+std::uint32_t calendar::add_timer(void* owner, callback fn, const void* hot) {
+    targets_.push_back({fn, owner, hot});
     pos_.push_back(npos);
     return static_cast<std::uint32_t>(targets_.size() - 1);
 }
@@ -161,6 +161,17 @@ void calendar::fire_head() {
     firing_ = id;
     ++fired_;
     const target t = targets_[id];   // a copy: the callback may add timers
+    // The entry due next is most likely the earliest child of this one (unless the callback
+    // schedules an earlier one): start loading its owner's fields now, so that in a large
+    // network their cache misses overlap this callback's work instead of following it. A
+    // small network stays in the cache: there it would cost instructions only.
+    if (heap_.size() >= prefetch_min_entries) {
+        const std::size_t next = earliest_child(0);
+        if (const auto* hot = static_cast<const char*>(targets_[heap_[next].id].hot)) {
+            __builtin_prefetch(hot);
+            __builtin_prefetch(hot + 64);
+        }
+    }
     t.fn(t.owner);
     if (firing_ == id) {   // not re-armed or cancelled
         firing_ = npos;

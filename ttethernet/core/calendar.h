@@ -45,7 +45,9 @@ class calendar : public sc_core::sc_module {
     // The calendar if one was created, else nullptr.
     static calendar* find();
 
-    std::uint32_t add_timer(void* owner, callback fn);
+    // `hot`: where the callback starts reading its owner (its per-event fields), for the
+    // prefetch described at fire_head(); nullptr: none.
+    std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr);
     // `external`: the callback may touch a SystemC process, so it runs at the kernel's time.
     void set_external(std::uint32_t id, bool external) { targets_[id].external = external; }
     // Allow running ahead up to `limit` (sim time, exclusive), e.g. the end of the next
@@ -79,12 +81,16 @@ class calendar : public sc_core::sc_module {
     struct target {
         callback fn = nullptr;
         void* owner = nullptr;
+        const void* hot = nullptr;
         bool external = false;
     };
     static bool before(const key& a, const key& b) {
         return a.at != b.at ? a.at < b.at : static_cast<std::int32_t>(a.seq - b.seq) < 0;
     }
     static constexpr std::size_t arity = 4;   // a 4-ary heap: half the depth of a binary one
+    // From this many pending entries on, fire_head() prefetches the next owner's fields
+    // (about the size at which a network's state outgrows the processor's caches).
+    static constexpr std::size_t prefetch_min_entries = 256;
     void place(std::size_t i, const key& k) {
         heap_[i] = k;
         pos_[k.id] = static_cast<std::uint32_t>(i);
@@ -116,7 +122,9 @@ class calendar : public sc_core::sc_module {
 // A component's handle on one calendar entry, with sc_event-like calls.
 class timer {
   public:
-    timer(void* owner, calendar::callback fn) : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn)) {}
+    // `hot` (optional): the owner's fields its callback reads first (calendar::add_timer).
+    timer(void* owner, calendar::callback fn, const void* hot = nullptr)
+        : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn, hot)) {}
     // The callback may touch a SystemC process: never run it ahead of the kernel.
     void set_external(bool e) { cal_->set_external(id_, e); }
     timer(const timer&) = delete;

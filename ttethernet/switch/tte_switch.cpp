@@ -9,7 +9,7 @@ namespace tte {
 tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                        const std::vector<port_spec>& ports, const switch_params& p)
     : tte_device(name, index, pool, clock, ports, /*end_system=*/false), params_(p),
-      pipeline_head_(this, [](void* self) { static_cast<tte_switch*>(self)->release_delayed(); }) {
+      pipeline_head_(this, [](void* self) { static_cast<tte_switch*>(self)->release_delayed(); }, &pipeline_) {
     std::sort(params_.tt.begin(), params_.tt.end(), [](auto& a, auto& b) { return a.id < b.id; });
     std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
     tt_ids_ = ct_id_index(params_.tt, [](const sw_tt_vl& vl) { return vl.id; });

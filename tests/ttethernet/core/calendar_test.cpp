@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <random>
@@ -154,9 +155,11 @@ TEST(Calendar, RunsAheadOnlyUpToTheKernelsNextActivityAndNeverThroughExternalEnt
 
 // Random operations against a naive model: every firing must be the pending entry with the
 // smallest (time, scheduling order), at its time; nothing may fire twice or be lost.
-TEST(Calendar, RandomOperationsMatchANaiveModel) {
-    constexpr int n = 64;
+// `n` timers under random notify/reschedule/cancel from inside callbacks; returns the most
+// entries that were pending at once.
+std::size_t check_random_operations_against_a_naive_model(int n) {
     probes p(n);
+    std::size_t most_pending = 0;
     std::map<int, std::pair<ps_t, std::uint64_t>> model;   // id -> (due, order)
     std::uint64_t order = 0;
     std::mt19937_64 rng(7);
@@ -185,6 +188,7 @@ TEST(Calendar, RandomOperationsMatchANaiveModel) {
     };
     p.on_fire = [&](int id) {
         ++fired_count;
+        most_pending = std::max(most_pending, model.size());
         auto best = model.begin();
         for (auto it = model.begin(); it != model.end(); ++it)
             if (it->second < best->second) best = it;
@@ -194,12 +198,21 @@ TEST(Calendar, RandomOperationsMatchANaiveModel) {
     };
     script s("s");
     s.steps.push_back({0, [&] {
-                           for (int i = 0; i < 10; ++i) act();
+                           for (int i = 0; i < std::max(10, n / 4); ++i) act();
                        }});
     sc_core::sc_start(to_sc(10 * ps_per_ms));
     EXPECT_GE(fired_count, 20000);
     EXPECT_EQ(mismatches, 0);
     EXPECT_TRUE(model.empty());   // what the model still holds never fired
+    return most_pending;
+}
+
+TEST(Calendar, RandomOperationsMatchANaiveModel) { check_random_operations_against_a_naive_model(64); }
+
+// From 256 pending entries on, each firing also prefetches the next entry's owner: the
+// order must stay the same.
+TEST(Calendar, RandomOperationsOnALargeHeapMatchANaiveModel) {
+    EXPECT_GE(check_random_operations_against_a_naive_model(800), 256u);   // calendar.h: prefetch_min_entries
 }
 
 } // namespace
