@@ -50,9 +50,9 @@ std::size_t calendar::earliest_child(std::size_t i) const {
     if (first >= n) return npos;
     const key* h = heap_.data();
     if (first + arity <= n) {
-        // Four children (every node but the last parent): a tournament of index arithmetic,
-        // no branch. Keys never tie (each has its own sequence number), so any order of
-        // comparison finds the same child.
+        // Four children (every node but the last parent): a tournament, the winners picked
+        // by index arithmetic (was a loop with a branch per child). Keys never tie (each has
+        // its own sequence number), so any order of comparison finds the same child.
         static_assert(arity == 4);
         const std::size_t a = first + before(h[first + 1], h[first]);
         const std::size_t b = first + 2 + before(h[first + 3], h[first + 2]);
