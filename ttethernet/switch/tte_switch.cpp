@@ -97,23 +97,27 @@ void tte_switch::forward_be(std::uint16_t in_port, frame_ref f) {
     if (!sent) drop(in_port, *f, drop_reason::no_route);
 }
 
+std::size_t tte_switch::mac_position(std::uint64_t key) const {
+    return static_cast<std::size_t>(std::lower_bound(mac_keys_.begin(), mac_keys_.end(), key) - mac_keys_.begin());
+}
+
 int tte_switch::learned_port(const mac_address& m) const {
     const std::uint64_t key = m.to_u64();
-    const auto it = std::lower_bound(mac_keys_.begin(), mac_keys_.end(), key);
-    return it != mac_keys_.end() && *it == key ? mac_ports_[static_cast<std::size_t>(it - mac_keys_.begin())] : -1;
+    const std::size_t i = mac_position(key);
+    return i < mac_keys_.size() && mac_keys_[i] == key ? mac_ports_[i] : -1;
 }
 
 void tte_switch::learn(const mac_address& m, std::uint16_t port) {
     if (m.is_multicast()) return;
     const std::uint64_t key = m.to_u64();
-    const auto it = std::lower_bound(mac_keys_.begin(), mac_keys_.end(), key);
-    const auto i = it - mac_keys_.begin();
-    if (it != mac_keys_.end() && *it == key) {
-        mac_ports_[static_cast<std::size_t>(i)] = port;
+    const std::size_t i = mac_position(key);
+    if (i < mac_keys_.size() && mac_keys_[i] == key) {
+        mac_ports_[i] = port;
         return;
     }
-    mac_keys_.insert(it, key);
-    mac_ports_.insert(mac_ports_.begin() + i, port);
+    const auto at = static_cast<std::ptrdiff_t>(i);
+    mac_keys_.insert(mac_keys_.begin() + at, key);
+    mac_ports_.insert(mac_ports_.begin() + at, port);
 }
 
 } // namespace tte

@@ -62,6 +62,7 @@ class tte_switch : public tte_device {
     void forward_be(std::uint16_t in_port, frame_ref f);
     void release_delayed();
     int learned_port(const mac_address& m) const;
+    std::size_t mac_position(std::uint64_t key) const;   // where `key` is or would go in mac_keys_
     void learn(const mac_address& m, std::uint16_t port);
 
     switch_params params_;
