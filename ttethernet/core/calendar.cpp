@@ -1,5 +1,7 @@
 #include "ttethernet/core/calendar.h"
 
+#include <cassert>
+
 namespace tte {
 
 namespace {
@@ -33,27 +35,19 @@ std::uint32_t calendar::add_timer(void* owner, callback fn, const void* hot) {
     return static_cast<std::uint32_t>(targets_.size() - 1);
 }
 
-void calendar::sift_up(std::size_t i) {
-    const key k = heap_[i];
-    while (i > 0) {
-        const std::size_t parent = (i - 1) / arity;
-        if (!before(k, heap_[parent])) break;
-        place(i, heap_[parent]);
-        i = parent;
-    }
-    place(i, k);
-}
-
-std::size_t calendar::earliest_child(std::size_t i) const {
-    const std::size_t n = heap_.size();
-    const std::size_t first = arity * i + 1;
-    if (first >= n) return npos;
-    const key* h = heap_.data();
-    if (first + arity <= n) {
+// The heap's primitives work on raw pointers with the key to place in registers, and take it
+// as an argument instead of reading it back from its slot: in the small heaps of most
+// networks (5 to 50 entries) the fixed cost of each call, not the depth, was most of an
+// event's calendar work (about 245 instructions per event in star.yaml with 5.5 entries).
+namespace {
+// The earliest of the children of node i among n entries (first = 4i + 1 < n).
+template <class Key, class Before>
+[[gnu::always_inline]] inline std::size_t earliest_of_children(const Key* h, std::size_t first, std::size_t n,
+                                                               Before before) {
+    if (first + 4 <= n) {
         // Four children (every node but the last parent): a tournament, the winners picked
         // by index arithmetic (was a loop with a branch per child). Keys never tie (each has
         // its own sequence number), so any order of comparison finds the same child.
-        static_assert(arity == 4);
         const std::size_t a = first + before(h[first + 1], h[first]);
         const std::size_t b = first + 2 + before(h[first + 3], h[first + 2]);
         return before(h[b], h[a]) ? b : a;
@@ -63,51 +57,78 @@ std::size_t calendar::earliest_child(std::size_t i) const {
         if (before(h[c], h[child])) child = c;
     return child;
 }
+} // namespace
 
-void calendar::sift_down(std::size_t i) {
-    const key k = heap_[i];
-    for (;;) {
-        const std::size_t child = earliest_child(i);
-        if (child == npos || !before(heap_[child], k)) break;
-        place(i, heap_[child]);
+std::size_t calendar::earliest_child(std::size_t i) const {
+    static_assert(arity == 4);
+    const std::size_t first = arity * i + 1;
+    if (first >= heap_.size()) return npos;
+    return earliest_of_children(heap_.data(), first, heap_.size(), before);
+}
+
+void calendar::sift_up(std::size_t i, key k) {
+    key* h = heap_.data();
+    std::uint32_t* pos = pos_.data();
+    while (i > 0) {
+        const std::size_t parent = (i - 1) / arity;
+        if (!before(k, h[parent])) break;
+        h[i] = h[parent];
+        pos[h[i].id] = static_cast<std::uint32_t>(i);
+        i = parent;
+    }
+    h[i] = k;
+    pos[k.id] = static_cast<std::uint32_t>(i);
+}
+
+void calendar::sift_down(std::size_t i, key k) {
+    key* h = heap_.data();
+    std::uint32_t* pos = pos_.data();
+    const std::size_t n = heap_.size();
+    for (std::size_t first = arity * i + 1; first < n; first = arity * i + 1) {
+        const std::size_t child = earliest_of_children(h, first, n, before);
+        if (!before(h[child], k)) break;
+        h[i] = h[child];
+        pos[h[i].id] = static_cast<std::uint32_t>(i);
         i = child;
     }
-    place(i, k);
+    h[i] = k;
+    pos[k.id] = static_cast<std::uint32_t>(i);
 }
 
 void calendar::remove_at(std::size_t i) {
     pos_[heap_[i].id] = npos;
     const key last = heap_.back();
     heap_.pop_back();
-    if (i == heap_.size()) return;
+    const std::size_t n = heap_.size();
+    if (i == n) return;
     if (i == 0) {
         // The head (most removals): the last entry, due late, would sink to the bottom
         // comparing at every level. Move the hole down along the earliest children instead
         // (no comparison with it), then let it rise from there, usually not at all (Floyd).
+        key* h = heap_.data();
+        std::uint32_t* pos = pos_.data();
         std::size_t hole = 0;
-        for (std::size_t child = earliest_child(hole); child != npos; child = earliest_child(hole)) {
-            place(hole, heap_[child]);
+        for (std::size_t first = 1; first < n; first = arity * hole + 1) {
+            const std::size_t child = earliest_of_children(h, first, n, before);
+            h[hole] = h[child];
+            pos[h[hole].id] = static_cast<std::uint32_t>(hole);
             hole = child;
         }
-        place(hole, last);
-        sift_up(hole);
+        sift_up(hole, last);
         return;
     }
-    place(i, last);
-    restore(i);
+    restore(i, last);
 }
 
-void calendar::restore(std::size_t i) {
-    if (i > 0 && before(heap_[i], heap_[(i - 1) / arity]))
-        sift_up(i);
+void calendar::restore(std::size_t i, key k) {
+    if (i > 0 && before(k, heap_[(i - 1) / arity]))
+        sift_up(i, k);
     else
-        sift_down(i);
+        sift_down(i, k);
 }
 
 void calendar::move_to(std::size_t i, ps_t at) {
-    heap_[i].at = at;
-    heap_[i].seq = seq_++;
-    restore(i);
+    restore(i, key{at, seq_++, heap_[i].id});
 }
 
 void calendar::notify_at(std::uint32_t id, ps_t at) {
@@ -122,10 +143,18 @@ void calendar::notify_at(std::uint32_t id, ps_t at) {
     } else if (p != npos) {
         if (heap_[p].at <= at) return;   // due earlier already
         move_to(p, at);
+    } else if (firing_ != npos) {
+        // A callback that schedules another timer instead of its own: the new entry takes the
+        // place of the fired one, still at the root and due to go when the callback returns
+        // (one sift down instead of an insertion now and a removal then). Which entry is
+        // earliest never depends on the heap's shape, so the order of callbacks is the same.
+        assert(pos_[firing_] == 0);
+        pos_[firing_] = npos;
+        firing_ = npos;
+        sift_down(0, key{at, seq_++, id});
     } else {
-        heap_.push_back({at, seq_++, id});
-        pos_[id] = static_cast<std::uint32_t>(heap_.size() - 1);
-        sift_up(heap_.size() - 1);
+        heap_.emplace_back();
+        sift_up(heap_.size() - 1, key{at, seq_++, id});
     }
     arm();
 }

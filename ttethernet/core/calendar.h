@@ -91,16 +91,14 @@ class calendar : public sc_core::sc_module {
     // From this many pending entries on, fire_head() prefetches the next owner's fields
     // (about the size at which a network's state outgrows the processor's caches).
     static constexpr std::size_t prefetch_min_entries = 256;
-    void place(std::size_t i, const key& k) {
-        heap_[i] = k;
-        pos_[k.id] = static_cast<std::uint32_t>(i);
-    }
     std::size_t earliest_child(std::size_t i) const;   // npos for a leaf
-    void sift_up(std::size_t i);
-    void sift_down(std::size_t i);
+    // Place k, due at or after entry i's parent (sift_up: before entry i's children), at i
+    // or on the way up (down).
+    void sift_up(std::size_t i, key k);
+    void sift_down(std::size_t i, key k);
     void remove_at(std::size_t i);
-    void move_to(std::size_t i, ps_t at);   // a new instant (and order) for entry i
-    void restore(std::size_t i);            // entry i changed: sift it up or down
+    void restore(std::size_t i, key k);   // k replaces entry i: sift it up or down
+    void move_to(std::size_t i, ps_t at);        // a new instant (and order) for entry i
     void arm();
     void run();
     void fire_head();

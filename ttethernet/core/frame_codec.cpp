@@ -10,6 +10,28 @@ namespace {
 // CRC-32 (reflected, polynomial 0xedb88320) "slice by 8": table k holds the CRC of a byte
 // followed by k zero bytes, so eight bytes are folded in with eight look-ups and no
 // byte-serial dependency. Full-size pcap records compute one FCS per frame.
+std::uint16_t to_big_endian(std::uint16_t v) {
+#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return v;
+#else
+    return __builtin_bswap16(v);
+#endif
+}
+std::uint32_t to_big_endian(std::uint32_t v) {
+#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return v;
+#else
+    return __builtin_bswap32(v);
+#endif
+}
+std::uint64_t to_big_endian(std::uint64_t v) {
+#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    return v;
+#else
+    return __builtin_bswap64(v);
+#endif
+}
+
 using crc_tables = std::array<std::array<std::uint32_t, 256>, 8>;
 constexpr crc_tables make_crc_tables() {
     crc_tables t{};
@@ -24,9 +46,20 @@ constexpr crc_tables make_crc_tables() {
 }
 constexpr crc_tables crc_table = make_crc_tables();
 
-void put16(std::uint8_t* p, std::uint16_t v) { p[0] = std::uint8_t(v >> 8); p[1] = std::uint8_t(v); }
-void put32(std::uint8_t* p, std::uint32_t v) { for (int i = 0; i < 4; ++i) p[i] = std::uint8_t(v >> (24 - 8 * i)); }
-void put64(std::uint8_t* p, std::uint64_t v) { for (int i = 0; i < 8; ++i) p[i] = std::uint8_t(v >> (56 - 8 * i)); }
+// Big-endian stores as one byte swap and one (unaligned) store each: the byte loops were not
+// merged by the compiler, and put64 alone was 58 instructions, a third of encoding a record.
+void put16(std::uint8_t* p, std::uint16_t v) {
+    v = to_big_endian(v);
+    std::memcpy(p, &v, sizeof v);
+}
+void put32(std::uint8_t* p, std::uint32_t v) {
+    v = to_big_endian(v);
+    std::memcpy(p, &v, sizeof v);
+}
+void put64(std::uint8_t* p, std::uint64_t v) {
+    v = to_big_endian(v);
+    std::memcpy(p, &v, sizeof v);
+}
 std::uint16_t get16(const std::uint8_t* p) { return std::uint16_t((p[0] << 8) | p[1]); }
 std::uint32_t get32(const std::uint8_t* p) {
     std::uint32_t v = 0; for (int i = 0; i < 4; ++i) v = (v << 8) | p[i]; return v;
