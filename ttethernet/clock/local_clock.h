@@ -24,6 +24,9 @@ class local_clock {
     ps_t local_at(ps_t sim) const;
     // Earliest simulation time at which the local time is >= `local`.
     ps_t sim_at(ps_t local) const;
+    // The local time then is `local` or less than this much past it: one step of the local
+    // time, at most two ticks of at most 2 ps per ps (the loader bounds drifts below 1e9 ppb).
+    ps_t reach_slack() const { return 2 * tick_ + 2; }
     ps_t local_now() const { return local_at(now_ps()); }
 
     // Step the local time by `delta` at simulation time `sim` (state correction).

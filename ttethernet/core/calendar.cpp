@@ -95,6 +95,17 @@ void calendar::sift_down(std::size_t i, key k) {
     pos[k.id] = static_cast<std::uint32_t>(i);
 }
 
+[[gnu::always_inline]] inline void calendar::restore(std::size_t i, key k) {
+    if (i > 0 && before(k, heap_[(i - 1) / arity]))
+        sift_up(i, k);
+    else
+        sift_down(i, k);
+}
+
+[[gnu::always_inline]] inline void calendar::move_to(std::size_t i, ps_t at) {
+    restore(i, key{at, seq_++, heap_[i].id});
+}
+
 void calendar::remove_at(std::size_t i) {
     pos_[heap_[i].id] = npos;
     const key last = heap_.back();
@@ -118,17 +129,6 @@ void calendar::remove_at(std::size_t i) {
         return;
     }
     restore(i, last);
-}
-
-void calendar::restore(std::size_t i, key k) {
-    if (i > 0 && before(k, heap_[(i - 1) / arity]))
-        sift_up(i, k);
-    else
-        sift_down(i, k);
-}
-
-void calendar::move_to(std::size_t i, ps_t at) {
-    restore(i, key{at, seq_++, heap_[i].id});
 }
 
 void calendar::notify_at(std::uint32_t id, ps_t at) {
@@ -160,12 +160,12 @@ void calendar::notify_at(std::uint32_t id, ps_t at) {
 }
 
 void calendar::reschedule(std::uint32_t id, ps_t at) {
-    if (id != firing_ && pos_[id] != npos) {
-        move_to(pos_[id], at < now_ps() ? now_ps() : at);
-        arm();
-        return;
-    }
-    notify_at(id, at);
+    const std::uint32_t p = pos_[id];
+    if (p == npos) return notify_at(id, at);
+    const ps_t now = now_ps();
+    if (firing_ == id) firing_ = npos;   // re-armed by its own callback (notify_at says why)
+    move_to(p, at < now ? now : at);
+    arm();
 }
 
 void calendar::cancel(std::uint32_t id) {
@@ -175,10 +175,8 @@ void calendar::cancel(std::uint32_t id) {
     // due and arms the next one.
 }
 
-void calendar::arm() {
-    if (running_ || heap_.empty()) return;
+void calendar::arm_kernel() {
     const ps_t head = heap_.front().at;
-    if (head >= armed_at_) return;
     armed_at_ = head;
     wake_.notify(to_sc(head - kernel_now_ps()));
 }

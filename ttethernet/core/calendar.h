@@ -99,7 +99,12 @@ class calendar : public sc_core::sc_module {
     void remove_at(std::size_t i);
     void restore(std::size_t i, key k);   // k replaces entry i: sift it up or down
     void move_to(std::size_t i, ps_t at);        // a new instant (and order) for entry i
-    void arm();
+    // Arm the kernel event for the head unless a callback runs (run() arms it when done) or
+    // it is armed for an earlier instant already.
+    void arm() {
+        if (!running_ && !heap_.empty() && heap_.front().at < armed_at_) arm_kernel();
+    }
+    void arm_kernel();
     void run();
     void fire_head();
 

@@ -177,22 +177,37 @@ void tte_device::arm_actions() {
         return;
     }
     armed_local_ = heap_.front().local;
-    action_due_.reschedule(clock_.sim_at(armed_local_));   // clamped to now when passed
+    armed_sim_ = clock_.sim_at(armed_local_);
+    armed_version_ = clock_.version();
+    action_due_.reschedule(armed_sim_);   // clamped to now when passed
 }
 
 void tte_device::serve_actions() {
     ++activations_;
-    // The local time now, converted again only when an action has changed the clock.
+    // The local time now, converted again only when an action has changed the clock. Served
+    // at the instant arm_actions() computed for the head (the first at which the local time
+    // reaches it) with the clock unchanged since, the local time is the head's or less than
+    // the clock's reach_slack() past it: entries up to the head's time are due without a
+    // conversion, entries beyond it plus the slack are not, and only one in between needs
+    // the exact local time.
     const ps_t now = now_ps();
     std::uint64_t clock_version = clock_.version();
-    ps_t local_now = clock_.local_at(now);
+    bool exact = now != armed_sim_ || clock_version != armed_version_;
+    ps_t local_now = exact ? clock_.local_at(now) : armed_local_;
+    const ps_t slack = clock_.reach_slack();
     while (!heap_.empty()) {
         if (clock_.version() != clock_version) {
             clock_version = clock_.version();
             local_now = clock_.local_at(now);
+            exact = true;
         }
         const ps_t local = heap_.front().local;
-        if (local > local_now) break;
+        if (local > local_now) {
+            if (exact || local > local_now + slack) break;
+            local_now = clock_.local_at(now);
+            exact = true;
+            if (local > local_now) break;
+        }
         const std::uint32_t slot = pop_entry();
         // Moved out before it runs: the action may schedule others, which reuse slots.
         pending p = std::move(slots_[slot]);

@@ -184,6 +184,11 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t epoch_ = 0;
     timer action_due_;
     ps_t armed_local_ = -1;
+    // Where arm_actions() armed action_due_ for the head (its sim_at, before clamping to now)
+    // and the clock's version then: serve_actions() at that instant knows a bound on the
+    // local time without converting (serve_actions explains).
+    ps_t armed_sim_ = -1;
+    std::uint64_t armed_version_ = 0;
     std::uint64_t activations_ = 0;
     std::unique_ptr<sync_role> role_;
 

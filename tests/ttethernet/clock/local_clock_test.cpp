@@ -1,6 +1,8 @@
 // Clock maths: local time as a mapping of simulation time (paper §3.1.2). Expected values by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "ttethernet/clock/local_clock.h"
 
 namespace tte {
@@ -111,6 +113,38 @@ TEST(local_clock, conversions_agree_with_the_defining_formulas) {
             if (t > base_sim) {
                 ASSERT_GE(c.local_at(t), local) << ppb << " " << local;
                 ASSERT_LT(c.local_at(t - 1), local) << ppb << " " << local;
+            }
+        }
+    }
+}
+
+// tte_device::serve_actions relies on it: at sim_at(l) the local time is l or less than
+// reach_slack() past it, for every drift the loader accepts, every tick, before and after a
+// correction (where sim_at steps to the first instant). Checked against local_at itself.
+TEST(local_clock, the_local_time_at_sim_at_is_within_the_reach_slack) {
+    std::uint64_t x = 0x2545f4914f6cdd1dULL;
+    const auto next = [&] {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        return x;
+    };
+    for (std::int64_t ppb : {-999'999'999LL, -500'000'000LL, -200'000LL, -1LL, 0LL, 1LL, 50'000LL, 500'000'000LL, 999'999'999LL}) {
+        for (ps_t tick : {ps_t{1}, ps_t{3}, ps_t{1000}, ps_t{40'000}}) {
+            local_clock c(ppb, tick);
+            c.correct(7 * ps_per_ms, -12'345);
+            ps_t widest = 0;
+            for (int i = 0; i < 5000; ++i) {
+                const ps_t local = 6 * ps_per_ms + static_cast<ps_t>(next() % (3 * ps_per_ms));
+                const ps_t t = c.sim_at(local);
+                const ps_t over = c.local_at(t) - local;
+                ASSERT_GE(over, 0) << ppb << " " << tick << " " << local;
+                ASSERT_LT(over, c.reach_slack()) << ppb << " " << tick << " " << local;
+                widest = std::max(widest, over);
+            }
+            // The bound is not loose by orders of magnitude: with ticks, a tick's worth is reached.
+            if (tick > 1) {
+                EXPECT_GE(widest, tick / 2) << ppb << " " << tick;
             }
         }
     }
