@@ -29,8 +29,8 @@ calendar::calendar(sc_core::sc_module_name name) : sc_core::sc_module(name) {
     dont_initialize();
 }
 
-std::uint32_t calendar::add_timer(void* owner, callback fn, const void* hot) {
-    targets_.push_back({fn, owner, hot});
+std::uint32_t calendar::add_timer(void* owner, callback fn, const void* hot, std::uint32_t hot_bytes) {
+    targets_.push_back({fn, owner, hot, hot_bytes});
     pos_.push_back(npos);
     return static_cast<std::uint32_t>(targets_.size() - 1);
 }
@@ -194,10 +194,12 @@ void calendar::fire_head() {
     // small network stays in the cache: there it would cost instructions only.
     if (heap_.size() >= prefetch_min_entries) {
         const std::size_t next = earliest_child(0);
-        if (const auto* hot = static_cast<const char*>(targets_[heap_[next].id].hot)) {
-            __builtin_prefetch(hot);
-            __builtin_prefetch(hot + 64);
-        }
+        const target& n = targets_[heap_[next].id];
+        // Every line the range touches (the range need not start a line).
+        const auto first = reinterpret_cast<std::uintptr_t>(n.hot) & ~std::uintptr_t{63};
+        const auto end = reinterpret_cast<std::uintptr_t>(n.hot) + n.hot_bytes;
+        if (n.hot)
+            for (std::uintptr_t line = first; line < end; line += 64) __builtin_prefetch(reinterpret_cast<const void*>(line));
     }
     t.fn(t.owner);
     if (firing_ == id) {   // not re-armed or cancelled

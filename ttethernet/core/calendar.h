@@ -47,7 +47,8 @@ class calendar : public sc_core::sc_module {
 
     // `hot`: where the callback starts reading its owner (its per-event fields), for the
     // prefetch described at fire_head(); nullptr: none.
-    std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr);
+    // `hot_bytes`: how many bytes from `hot` on (a line of 64 bytes is prefetched per 64).
+    std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr, std::uint32_t hot_bytes = 128);
     // `external`: the callback may touch a SystemC process, so it runs at the kernel's time.
     void set_external(std::uint32_t id, bool external) { targets_[id].external = external; }
     // Allow running ahead up to `limit` (sim time, exclusive), e.g. the end of the next
@@ -82,6 +83,7 @@ class calendar : public sc_core::sc_module {
         callback fn = nullptr;
         void* owner = nullptr;
         const void* hot = nullptr;
+        std::uint32_t hot_bytes = 0;
         bool external = false;
     };
     static bool before(const key& a, const key& b) {
@@ -122,12 +124,18 @@ class calendar : public sc_core::sc_module {
     std::uint64_t served_ahead_ = 0;
 };
 
+// The bytes from `first` to the end of `last` (two members of one object): a timer's hot range.
+template <class A, class B>
+std::uint32_t hot_range(const A* first, const B* last) {
+    return static_cast<std::uint32_t>(reinterpret_cast<const char*>(last + 1) - reinterpret_cast<const char*>(first));
+}
+
 // A component's handle on one calendar entry, with sc_event-like calls.
 class timer {
   public:
     // `hot` (optional): the owner's fields its callback reads first (calendar::add_timer).
-    timer(void* owner, calendar::callback fn, const void* hot = nullptr)
-        : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn, hot)) {}
+    timer(void* owner, calendar::callback fn, const void* hot = nullptr, std::uint32_t hot_bytes = 128)
+        : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn, hot, hot_bytes)) {}
     // The callback may touch a SystemC process: never run it ahead of the kernel.
     void set_external(bool e) { cal_->set_external(id_, e); }
     timer(const timer&) = delete;

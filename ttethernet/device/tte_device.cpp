@@ -11,7 +11,8 @@ namespace tte {
 tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                        const std::vector<port_spec>& ports, bool end_system)
     : sc_core::sc_module(name), clock_(clock), index_(index), end_system_(end_system), pool_(pool),
-      action_due_(this, [](void* self) { static_cast<tte_device*>(self)->serve_actions(); }, &clock_),
+      action_due_(this, [](void* self) { static_cast<tte_device*>(self)->serve_actions(); }, &clock_,
+                  hot_range(&clock_, &role_)),
       clock_news_(this, [](void* self) { static_cast<tte_device*>(self)->tell_clock_listeners(); }) {
     clock_news_.set_external(true);
     for (const port_spec& p : ports) {
