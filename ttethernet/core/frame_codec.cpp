@@ -10,28 +10,6 @@ namespace {
 // CRC-32 (reflected, polynomial 0xedb88320) "slice by 8": table k holds the CRC of a byte
 // followed by k zero bytes, so eight bytes are folded in with eight look-ups and no
 // byte-serial dependency. Full-size pcap records compute one FCS per frame.
-std::uint16_t to_big_endian(std::uint16_t v) {
-#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    return v;
-#else
-    return __builtin_bswap16(v);
-#endif
-}
-std::uint32_t to_big_endian(std::uint32_t v) {
-#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    return v;
-#else
-    return __builtin_bswap32(v);
-#endif
-}
-std::uint64_t to_big_endian(std::uint64_t v) {
-#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
-    return v;
-#else
-    return __builtin_bswap64(v);
-#endif
-}
-
 using crc_tables = std::array<std::array<std::uint32_t, 256>, 8>;
 constexpr crc_tables make_crc_tables() {
     crc_tables t{};
@@ -46,20 +24,25 @@ constexpr crc_tables make_crc_tables() {
 }
 constexpr crc_tables crc_table = make_crc_tables();
 
+#if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+constexpr bool big_endian_host = true;
+#else
+constexpr bool big_endian_host = false;
+#endif
+std::uint16_t to_big_endian(std::uint16_t v) { return big_endian_host ? v : __builtin_bswap16(v); }
+std::uint32_t to_big_endian(std::uint32_t v) { return big_endian_host ? v : __builtin_bswap32(v); }
+std::uint64_t to_big_endian(std::uint64_t v) { return big_endian_host ? v : __builtin_bswap64(v); }
+
 // Big-endian stores as one byte swap and one (unaligned) store each: the byte loops were not
 // merged by the compiler, and put64 alone was 58 instructions, a third of encoding a record.
-void put16(std::uint8_t* p, std::uint16_t v) {
+template <class T>
+void put_big_endian(std::uint8_t* p, T v) {
     v = to_big_endian(v);
     std::memcpy(p, &v, sizeof v);
 }
-void put32(std::uint8_t* p, std::uint32_t v) {
-    v = to_big_endian(v);
-    std::memcpy(p, &v, sizeof v);
-}
-void put64(std::uint8_t* p, std::uint64_t v) {
-    v = to_big_endian(v);
-    std::memcpy(p, &v, sizeof v);
-}
+void put16(std::uint8_t* p, std::uint16_t v) { put_big_endian(p, v); }
+void put32(std::uint8_t* p, std::uint32_t v) { put_big_endian(p, v); }
+void put64(std::uint8_t* p, std::uint64_t v) { put_big_endian(p, v); }
 std::uint16_t get16(const std::uint8_t* p) { return std::uint16_t((p[0] << 8) | p[1]); }
 std::uint32_t get32(const std::uint8_t* p) {
     std::uint32_t v = 0; for (int i = 0; i < 4; ++i) v = (v << 8) | p[i]; return v;
