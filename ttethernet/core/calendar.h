@@ -94,13 +94,13 @@ class calendar : public sc_core::sc_module {
     // (about the size at which a network's state outgrows the processor's caches).
     static constexpr std::size_t prefetch_min_entries = 256;
     std::size_t earliest_child(std::size_t i) const;   // npos for a leaf
-    // Place k, due at or after entry i's parent (sift_up: before entry i's children), at i
-    // or on the way up (down).
+    // Put key k in slot i, or further up towards the root (sift_up) or down towards the
+    // leaves (sift_down), moving the entries in its way; pos_ follows every move.
     void sift_up(std::size_t i, key k);
     void sift_down(std::size_t i, key k);
     void remove_at(std::size_t i);
-    void restore(std::size_t i, key k);   // k replaces entry i: sift it up or down
-    void move_to(std::size_t i, ps_t at);        // a new instant (and order) for entry i
+    void restore(std::size_t i, key k);     // k replaces entry i: sift it up or down
+    void move_to(std::size_t i, ps_t at);   // a new instant (and order) for entry i
     // Arm the kernel event for the head unless a callback runs (run() arms it when done) or
     // it is armed for an earlier instant already.
     void arm() {
