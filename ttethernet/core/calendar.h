@@ -24,6 +24,7 @@
 // (the end of the current sc_start; no limit set: no running ahead). Since nothing observable happens between two
 // kernel activities, the order of every callback, and so every output, is the same as
 // without running ahead; only the kernel's delta-cycle count drops.
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -125,9 +126,12 @@ class calendar : public sc_core::sc_module {
 };
 
 // The bytes from `first` to the end of `last` (two members of one object): a timer's hot range.
+// At most 1 KiB (16 prefetches); 0 (nothing) if `last` comes before `first`, e.g. after the
+// members were reordered.
 template <class A, class B>
 std::uint32_t hot_range(const A* first, const B* last) {
-    return static_cast<std::uint32_t>(reinterpret_cast<const char*>(last + 1) - reinterpret_cast<const char*>(first));
+    const std::ptrdiff_t bytes = reinterpret_cast<const char*>(last + 1) - reinterpret_cast<const char*>(first);
+    return bytes <= 0 ? 0u : static_cast<std::uint32_t>(bytes < 1024 ? bytes : 1024);
 }
 
 // A component's handle on one calendar entry, with sc_event-like calls.

@@ -215,5 +215,20 @@ TEST(Calendar, RandomOperationsOnALargeHeapMatchANaiveModel) {
     EXPECT_GE(check_random_operations_against_a_naive_model(800), 256u);   // calendar.h: prefetch_min_entries
 }
 
+// A timer's hot range: from the first member to the end of the last, nothing when they are
+// the wrong way round, and never more than 1 KiB of prefetches.
+TEST(Calendar, HotRangeSpansTheNamedMembersAndIsBounded) {
+    struct layout {
+        std::uint64_t a;
+        std::uint32_t b[5];
+        std::uint64_t c;
+        char big[4096];
+    } s{};
+    EXPECT_EQ(hot_range(&s.a, &s.c), 8u + 20u + 4u + 8u);   // 4 bytes of padding before c
+    EXPECT_EQ(hot_range(&s.a, &s.a), 8u);
+    EXPECT_EQ(hot_range(&s.c, &s.a), 0u);
+    EXPECT_EQ(hot_range(&s.a, &s.big), 1024u);
+}
+
 } // namespace
 } // namespace tte
