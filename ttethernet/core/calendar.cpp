@@ -57,6 +57,13 @@ template <class Key, class Before>
         if (before(h[c], h[child])) child = c;
     return child;
 }
+
+// Entry k into slot i; its timer's position follows.
+template <class Key>
+[[gnu::always_inline]] inline void place(Key* h, std::uint32_t* pos, std::size_t i, const Key& k) {
+    h[i] = k;
+    pos[k.id] = static_cast<std::uint32_t>(i);
+}
 } // namespace
 
 std::size_t calendar::earliest_child(std::size_t i) const {
@@ -72,12 +79,10 @@ void calendar::sift_up(std::size_t i, key k) {
     while (i > 0) {
         const std::size_t parent = (i - 1) / arity;
         if (!before(k, h[parent])) break;
-        h[i] = h[parent];
-        pos[h[i].id] = static_cast<std::uint32_t>(i);
+        place(h, pos, i, h[parent]);
         i = parent;
     }
-    h[i] = k;
-    pos[k.id] = static_cast<std::uint32_t>(i);
+    place(h, pos, i, k);
 }
 
 void calendar::sift_down(std::size_t i, key k) {
@@ -87,12 +92,10 @@ void calendar::sift_down(std::size_t i, key k) {
     for (std::size_t first = arity * i + 1; first < n; first = arity * i + 1) {
         const std::size_t child = earliest_of_children(h, first, n, before);
         if (!before(h[child], k)) break;
-        h[i] = h[child];
-        pos[h[i].id] = static_cast<std::uint32_t>(i);
+        place(h, pos, i, h[child]);
         i = child;
     }
-    h[i] = k;
-    pos[k.id] = static_cast<std::uint32_t>(i);
+    place(h, pos, i, k);
 }
 
 [[gnu::always_inline]] inline void calendar::restore(std::size_t i, key k) {
@@ -121,8 +124,7 @@ void calendar::remove_at(std::size_t i) {
         std::size_t hole = 0;
         for (std::size_t first = 1; first < n; first = arity * hole + 1) {
             const std::size_t child = earliest_of_children(h, first, n, before);
-            h[hole] = h[child];
-            pos[h[hole].id] = static_cast<std::uint32_t>(hole);
+            place(h, pos, hole, h[child]);
             hole = child;
         }
         sift_up(hole, last);

@@ -49,7 +49,9 @@ class calendar : public sc_core::sc_module {
     // `hot`: where the callback starts reading its owner (its per-event fields), for the
     // prefetch described at fire_head(); nullptr: none.
     // `hot_bytes`: how many bytes from `hot` on (a line of 64 bytes is prefetched per 64).
-    std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr, std::uint32_t hot_bytes = 128);
+    static constexpr std::uint32_t default_hot_bytes = 128;   // two lines
+    std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr,
+                            std::uint32_t hot_bytes = default_hot_bytes);
     // `external`: the callback may touch a SystemC process, so it runs at the kernel's time.
     void set_external(std::uint32_t id, bool external) { targets_[id].external = external; }
     // Allow running ahead up to `limit` (sim time, exclusive), e.g. the end of the next
@@ -138,7 +140,8 @@ std::uint32_t hot_range(const A* first, const B* last) {
 class timer {
   public:
     // `hot` (optional): the owner's fields its callback reads first (calendar::add_timer).
-    timer(void* owner, calendar::callback fn, const void* hot = nullptr, std::uint32_t hot_bytes = 128)
+    timer(void* owner, calendar::callback fn, const void* hot = nullptr,
+          std::uint32_t hot_bytes = calendar::default_hot_bytes)
         : cal_(&calendar::current()), id_(cal_->add_timer(owner, fn, hot, hot_bytes)) {}
     // The callback may touch a SystemC process: never run it ahead of the kernel.
     void set_external(bool e) { cal_->set_external(id_, e); }
