@@ -18,16 +18,6 @@ namespace tte::traces {
 // byte order as libpcap writes it).
 constexpr std::size_t record_header_bytes = 16;
 
-struct pcap_capture::record {
-    ps_t timestamp = 0;           // first bit at the captured port
-    port_id port;
-    const frame* source = nullptr;  // the frame object reported, to match on_abort
-    bool is_transmit = false;
-    std::uint32_t length = 0;
-    std::array<std::uint8_t, max_frame_bytes> raw{};   // the frame's bytes (write_record adds the header)
-    std::uint8_t* bytes() { return raw.data(); }
-};
-
 namespace {
 
 // With whole frames captured, the FCS (a CRC over up to 1514 bytes) was most of a record's
@@ -94,6 +84,7 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
                                                  PCAP_TSTAMP_PRECISION_NANO);
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
     out_.resize(64 * 1024);
+    pending_.reserve(64);
     // Our own FILE, so that it gets a larger buffer before libpcap writes the file header:
     // fewer write() calls when every port of a large network is captured.
     std::FILE* file = std::fopen(path.c_str(), "wb");
@@ -133,14 +124,18 @@ void pcap_capture::on_abort(port_id at, const frame& f, ps_t first_bit, ps_t whe
     if (!is_open()) return;
     if (captures(at)) {
         const auto first = pending_.begin() + static_cast<std::ptrdiff_t>(head_);
-        const auto match = std::find_if(first, pending_.end(), [&](const record* r) {
-            return r->is_transmit && r->source == &f && r->timestamp == first_bit && r->port.device == at.device &&
-                   r->port.port == at.port;
+        const auto match = std::find_if(first, pending_.end(), [&](const queued& q) {
+            return q.timestamp == first_bit && q.is_transmit && q.source == &f && q.port.device == at.device &&
+                   q.port.port == at.port;
         });
         // The record is still pending: it cannot be written before `when - horizon`, and an
         // abort happens before the frame's last bit, i.e. within one wire time of first_bit.
         if (match != pending_.end()) {
-            free_.push_back(*match);
+            // Its bytes leave the buffer; the younger records move down over them.
+            const std::size_t from = match->offset, n = match->bytes;
+            std::memmove(out_.data() + from, out_.data() + from + n, out_used_ - from - n);
+            out_used_ -= n;
+            for (auto q = match + 1; q != pending_.end(); ++q) q->offset -= static_cast<std::uint32_t>(n);
             pending_.erase(match);
             ++aborted_;
         }
@@ -170,19 +165,6 @@ void pcap_capture::on_deliver(std::uint16_t, const frame&, ps_t when) {
 
 // --- reorder buffer --------------------------------------------------------------------
 
-pcap_capture::record* pcap_capture::take_free_record() {
-    if (free_.empty()) {
-        storage_.push_back(std::make_unique<record>());
-        free_.push_back(storage_.back().get());
-        // Keep the buffer's capacity ahead of the pool, so that inserting never reallocates.
-        // (It holds the live records and a written prefix of at most max(63, live) entries.)
-        if (pending_.capacity() < 2 * storage_.size() + 64) pending_.reserve(4 * storage_.size() + 64);
-    }
-    record* r = free_.back();
-    free_.pop_back();
-    return r;
-}
-
 void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt) {
     if (f.size > max_frame_bytes)
         throw std::length_error("pcap capture " + path_ + ": frame of " + std::to_string(f.size) +
@@ -192,22 +174,48 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
                                " ps is older than one already written at " + std::to_string(last_written_) +
                                " ps; the reorder horizon of " + std::to_string(horizon_) +
                                " ps is shorter than a frame's wire time");
-    record* r = take_free_record();
-    r->timestamp = timestamp;
-    r->port = at;
-    r->source = &f;
-    r->is_transmit = is_transmit;
-    r->length = static_cast<std::uint32_t>(encode_for_capture(f, r->bytes(), snaplen_ ? snaplen_ : max_frame_bytes));
-    if (corrupt && r->length == f.size)
-        for (std::uint32_t i = r->length - fcs_bytes; i < r->length; ++i) r->bytes()[i] ^= 0xff;
-    // After every record with the same or an earlier timestamp: ties keep their arrival order.
-    if (records_pending() == 0 || pending_.back()->timestamp <= timestamp) {
-        pending_.push_back(r);
-    } else {
-        const auto at = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(head_), pending_.end(), timestamp,
-                                         [](ps_t t, const record* p) { return t < p->timestamp; });
-        pending_.insert(at, r);
+    // Room at the end for a whole frame (the encoder may write up to max_frame_bytes even
+    // for a snapped record): give the final records to the file, or else (records pending
+    // over most of the buffer, a very long horizon) grow it.
+    constexpr std::size_t most = record_header_bytes + max_frame_bytes;
+    if (out_used_ + most > out_.size()) {
+        drain();
+        if (out_used_ + most > out_.size()) out_.resize(2 * out_.size() + most);
     }
+    // The record goes to the end of the buffer: its pcap header (what pcap_dump() writes;
+    // nanosecond pcap: the fraction field carries nanoseconds, sub-nanosecond picoseconds are
+    // truncated), then the captured bytes.
+    std::uint8_t* const dst = out_.data() + out_used_;
+    const auto length = static_cast<std::uint32_t>(
+        encode_for_capture(f, dst + record_header_bytes, snaplen_ ? snaplen_ : max_frame_bytes));
+    const std::uint32_t caplen = snaplen_ && length > snaplen_ ? snaplen_ : length;
+    if (corrupt && length == f.size)
+        for (std::uint32_t i = length - fcs_bytes; i < caplen; ++i) dst[record_header_bytes + i] ^= 0xff;
+    const ps_t ns = timestamp / ps_per_ns;
+    const std::uint32_t header[4] = {static_cast<std::uint32_t>(static_cast<std::int32_t>(ns / 1000000000)),
+                                     static_cast<std::uint32_t>(ns % 1000000000), caplen, length};
+    std::memcpy(dst, header, record_header_bytes);
+    const auto n = static_cast<std::uint32_t>(record_header_bytes + caplen);
+    const queued q{timestamp, &f, static_cast<std::uint32_t>(out_used_), n, at, is_transmit};
+    out_used_ += n;
+    // After every record with the same or an earlier timestamp: ties keep their arrival order.
+    // A reception (reported up to one wire time late) moves in front of the few younger
+    // records, whose bytes move up to make room. (The index holds the pending records and a
+    // written prefix of at most max(63, pending) entries: once warm, it no longer grows.)
+    if (records_pending() == 0 || pending_.back().timestamp <= timestamp) {
+        pending_.push_back(q);
+        return;
+    }
+    const auto pos = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(head_), pending_.end(), timestamp,
+                                      [](ps_t t, const queued& e) { return t < e.timestamp; });
+    const std::uint32_t offset = pos->offset;
+    // (std::rotate moves byte by byte: three block copies instead.)
+    std::array<std::uint8_t, most> moved;
+    std::memcpy(moved.data(), dst, n);
+    std::memmove(out_.data() + offset + n, out_.data() + offset, out_used_ - n - offset);
+    std::memcpy(out_.data() + offset, moved.data(), n);
+    for (auto e = pos; e != pending_.end(); ++e) e->offset += n;
+    pending_.insert(pos, {timestamp, &f, offset, n, at, is_transmit});
 }
 
 void pcap_capture::advance(ps_t event_time) {
@@ -216,12 +224,17 @@ void pcap_capture::advance(ps_t event_time) {
 }
 
 void pcap_capture::write_older_than(ps_t limit) {
-    while (records_pending() > 0 && pending_[head_]->timestamp < limit) write_oldest();
+    while (records_pending() > 0 && pending_[head_].timestamp < limit) write_oldest();
 }
 
 void pcap_capture::write_oldest() {
-    record* r = pending_[head_++];
-    // Drop the written prefix when it is empty or outweighs the rest (amortised O(1)).
+    // Final: no record to come is older. Its bytes are in place already, after the final ones.
+    const queued& q = pending_[head_++];
+    final_bytes_ = q.offset + q.bytes;
+    last_written_ = q.timestamp;
+    ++written_;
+    // Drop the written prefix of the index when it is empty or outweighs the rest (amortised
+    // O(1); the offsets are into out_, so they stay).
     if (head_ == pending_.size()) {
         pending_.clear();
         head_ = 0;
@@ -229,33 +242,20 @@ void pcap_capture::write_oldest() {
         pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(head_));
         head_ = 0;
     }
-    write_record(*r);
-    free_.push_back(r);
-}
-
-void pcap_capture::write_record(record& r) {
-    // Nanosecond pcap: the fraction field carries nanoseconds. Sub-nanosecond picoseconds are
-    // truncated. The bytes are what pcap_dump() writes (header, then the captured bytes),
-    // gathered in out_ and handed to stdio a buffer at a time (an fwrite per record cost
-    // about 150 instructions, a third of the record).
-    const ps_t ns = r.timestamp / ps_per_ns;
-    const std::uint32_t header[4] = {static_cast<std::uint32_t>(static_cast<std::int32_t>(ns / 1000000000)),
-                                     static_cast<std::uint32_t>(ns % 1000000000),
-                                     snaplen_ && r.length > snaplen_ ? snaplen_ : r.length, r.length};
-    const std::size_t n = record_header_bytes + header[2];
-    if (out_used_ + n > out_.size()) drain();
-    std::memcpy(out_.data() + out_used_, header, record_header_bytes);
-    std::memcpy(out_.data() + out_used_ + record_header_bytes, r.bytes(), header[2]);
-    out_used_ += n;
-    last_written_ = r.timestamp;
-    ++written_;
 }
 
 void pcap_capture::drain() {
-    // Like pcap_dump(), nothing is written once the stream is in error.
+    // The final records to stdio (an fwrite per record cost about 150 instructions, a third
+    // of the record); the pending ones move to the front. Like pcap_dump(), nothing is
+    // written once the stream is in error.
     std::FILE* f = pcap_dump_file(dumper_);
-    if (out_used_ > 0 && !std::ferror(f)) std::fwrite(out_.data(), out_used_, 1, f);
-    out_used_ = 0;
+    if (final_bytes_ > 0 && !std::ferror(f)) std::fwrite(out_.data(), final_bytes_, 1, f);
+    std::memmove(out_.data(), out_.data() + final_bytes_, out_used_ - final_bytes_);
+    out_used_ -= final_bytes_;
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(head_));
+    head_ = 0;
+    for (queued& q : pending_) q.offset -= static_cast<std::uint32_t>(final_bytes_);
+    final_bytes_ = 0;
     check_file_error("writing");
 }
 
@@ -287,10 +287,10 @@ void pcap_capture::release_file() {
     dumper_ = nullptr;
     pcap_ = nullptr;
     // Anything still pending can no longer be written.
-    for (std::size_t i = head_; i < pending_.size(); ++i) free_.push_back(pending_[i]);
     pending_.clear();
     head_ = 0;
     out_used_ = 0;
+    final_bytes_ = 0;
 }
 
 void pcap_capture::fail(const std::string& reason) {

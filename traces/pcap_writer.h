@@ -72,19 +72,17 @@ class pcap_capture : public tte::network_observer {
     std::uint64_t records_written() const { return written_; }
     std::size_t records_pending() const { return pending_.size() - head_; }
     std::uint64_t transmissions_aborted() const { return aborted_; }
-    // Records in the pool (pending + free): stops growing once the capture is warm.
-    std::size_t records_allocated() const { return storage_.size(); }
+    // Bytes held for records (the output buffer and the reorder index): stops growing once
+    // the capture is warm.
+    std::size_t buffer_bytes() const { return out_.capacity() + pending_.capacity() * sizeof(queued); }
 
   private:
-    struct record;
 
     bool captures(port_id at) const;
     void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt = false);
-    record* take_free_record();
     void advance(ps_t event_time);
     void write_older_than(ps_t limit);
     void write_oldest();
-    void write_record(record& r);
     void drain();   // out_ to the file; throws on a write error
     void check_file_error(const char* doing);
     void release_file();
@@ -99,18 +97,30 @@ class pcap_capture : public tte::network_observer {
     ::pcap* pcap_ = nullptr;           // pcap_t, "dead" handle that only formats records
     ::pcap_dumper* dumper_ = nullptr;  // pcap_dumper_t
 
-    // Reorder buffer: pooled records sorted on (timestamp, arrival order), the oldest
-    // at head_. Most records arrive in order (a transmission is reported at its first bit)
-    // and go to the back with one comparison; a reception, up to one wire time late, moves
-    // past the few records younger than it. Writing takes from the front. Records are
-    // recycled through free_, so a warm capture allocates nothing per frame.
-    std::vector<std::unique_ptr<record>> storage_;
-    std::vector<record*> free_;
-    std::vector<record*> pending_;   // sorted from head_ on; before head_: already written
+    // Reorder buffer. Each record is encoded once, with its pcap header, straight into out_,
+    // which holds the records in file order: [0, final_bytes_) final (written: older than any
+    // record still to come), then the pending ones, sorted on (timestamp, arrival order) and
+    // indexed from head_ on in pending_. Most records arrive in order (a transmission is
+    // reported at its first bit) and go to the end with one comparison; a reception, up to
+    // one wire time late, moves in front of the few records younger than it (their bytes
+    // move up). A record becomes final once older than (latest hook time - horizon), and the
+    // final bytes go to stdio a buffer at a time. Nothing is allocated per frame once warm,
+    // and no record is copied between encoding and stdio: with every port of a large
+    // network captured, a record kept elsewhere was out of the cache by the time it was
+    // written.
+    struct queued {
+        ps_t timestamp;
+        const frame* source;     // the frame object reported, to match on_abort
+        std::uint32_t offset;    // in out_
+        std::uint32_t bytes;     // header and captured bytes
+        port_id port;
+        bool is_transmit;
+    };
+    std::vector<queued> pending_;   // before head_: written records not yet dropped from the index
     std::size_t head_ = 0;
-    // Records written, not yet given to stdio.
     std::vector<std::uint8_t> out_;
     std::size_t out_used_ = 0;
+    std::size_t final_bytes_ = 0;
 
     ps_t now_ = 0;                     // latest hook time seen
     ps_t last_written_ = 0;            // timestamp of the last record written

@@ -237,6 +237,29 @@ TEST(pcap_capture, abort_removes_the_preempted_transmission) {
     expect_file(path, {{cut + 960'000, bytes_of(*tt)}, {retry, bytes_of(*be)}});
 }
 
+// The aborted record is the oldest of several pending ones, one of which (a late reception)
+// went in front of a younger transmission: the others keep their bytes and their order.
+TEST(pcap_capture, abort_among_pending_records_keeps_the_others_intact) {
+    frame_pool pool;
+    const std::string path = scratch_file("abort_among", "sw0.pcap");
+    auto be = test::be_frame(pool, 1, 1518);
+    auto a = test::critical_frame(pool, traffic_class::tt, 0x100, 64, 1);
+    auto b = test::critical_frame(pool, traffic_class::rc, 0x200, 300, 2);
+    auto c = test::critical_frame(pool, traffic_class::tt, 0x101, 200, 3);
+    pcap_capture cap(path, names, sw0, std::nullopt, horizon);
+    const ps_t us = ps_per_us;
+    cap.on_transmit({sw0, 1}, *be, 1 * us, 1 * us + wire(*be));
+    cap.on_receive({sw0, 0}, *a, 2 * us, 2 * us + wire(*a));
+    cap.on_transmit({sw0, 0}, *b, 10 * us, 10 * us + wire(*b));
+    cap.on_receive({sw0, 0}, *c, 8 * us, 8 * us + wire(*c));   // after a ends, before b starts
+    EXPECT_EQ(cap.records_pending(), 4u);
+    cap.on_abort({sw0, 1}, *be, 1 * us, 30 * us);   // within the BE frame's wire time
+    EXPECT_EQ(cap.records_pending(), 3u);
+    cap.close();
+    EXPECT_EQ(cap.transmissions_aborted(), 1u);
+    expect_file(path, {{2 * us, bytes_of(*a)}, {8 * us, bytes_of(*c)}, {10 * us, bytes_of(*b)}});
+}
+
 TEST(pcap_capture, records_leave_the_buffer_once_older_than_the_horizon) {
     frame_pool pool;
     const std::string path = scratch_file("horizon", "node1.pcap");
@@ -262,10 +285,10 @@ TEST(pcap_capture, no_allocation_per_frame_once_warm) {
         const ps_t t = i * slot;
         cap.on_receive({sw0, 0}, *f, t, t + wire(*f));
         cap.on_transmit({sw0, 1}, *f, t + wire(*f), t + 2 * wire(*f));
-        if (i == 100) warm = cap.records_allocated();
+        if (i == 100) warm = cap.buffer_bytes();
     }
     EXPECT_GT(warm, 0u);
-    EXPECT_EQ(cap.records_allocated(), warm);
+    EXPECT_EQ(cap.buffer_bytes(), warm);
     EXPECT_LE(cap.records_pending(), 4u);
     cap.close();
     EXPECT_EQ(read_pcap(path).size(), 4000u);
