@@ -294,6 +294,37 @@ TEST(pcap_capture, no_allocation_per_frame_once_warm) {
     EXPECT_EQ(read_pcap(path).size(), 4000u);
 }
 
+// A horizon far longer than a frame keeps more records pending than the output buffer holds
+// (64 KiB): the buffer grows, late receptions still move in front of younger records, and the
+// file is complete and sorted.
+TEST(pcap_capture, records_pending_beyond_the_buffer_size_are_all_written_in_order) {
+    frame_pool pool;
+    const std::string path = scratch_file("long_horizon", "sw0.pcap");
+    auto big = test::critical_frame(pool, traffic_class::rc, 0x200, 1518, 1);
+    auto small = test::critical_frame(pool, traffic_class::tt, 0x100, 64, 2);
+    const ps_t long_horizon = 100 * frame_wire_time(max_frame_bytes, test_rate);
+    std::vector<expected_record> expected;
+    {
+        pcap_capture cap(path, names, sw0, std::nullopt, long_horizon);
+        const ps_t slot = frame_slot_time(1518, test_rate);
+        std::size_t most_pending = 0;
+        for (int i = 0; i < 300; ++i) {
+            const ps_t t = i * slot;
+            // A big transmission on port 1, and a small reception on port 0 that started
+            // during it and is reported after it started (out of order by 1 us).
+            cap.on_transmit({sw0, 1}, *big, t + ps_per_us, t + ps_per_us + wire(*big));
+            cap.on_receive({sw0, 0}, *small, t, t + wire(*small));
+            expected.push_back({t, bytes_of(*small)});
+            expected.push_back({t + ps_per_us, bytes_of(*big)});
+            most_pending = std::max(most_pending, cap.records_pending());
+        }
+        EXPECT_GT(most_pending * (1518 + 16), 64u * 1024u);   // more than one buffer pending
+        cap.close();
+        EXPECT_EQ(cap.records_written(), 600u);
+    }
+    expect_file(path, expected);
+}
+
 TEST(pcap_capture, timestamps_beyond_one_second_split_into_seconds_and_nanoseconds) {
     frame_pool pool;
     const std::string path = scratch_file("seconds", "sw0.pcap");
