@@ -77,7 +77,6 @@ class pcap_capture : public tte::network_observer {
     std::size_t buffer_bytes() const { return out_.capacity() + pending_.capacity() * sizeof(queued); }
 
   private:
-
     bool captures(port_id at) const;
     void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt = false);
     void advance(ps_t event_time);
@@ -105,9 +104,9 @@ class pcap_capture : public tte::network_observer {
     // one wire time late, moves in front of the few records younger than it (their bytes
     // move up). A record becomes final once older than (latest hook time - horizon), and the
     // final bytes go to stdio a buffer at a time. Nothing is allocated per frame once warm,
-    // and no record is copied between encoding and stdio: with every port of a large
-    // network captured, a record kept elsewhere was out of the cache by the time it was
-    // written.
+    // and a record that arrives in order is not copied between encoding and stdio: with
+    // every port of a large network captured, a record kept elsewhere was out of the cache
+    // by the time it was written.
     struct queued {
         ps_t timestamp;
         const frame* source;     // the frame object reported, to match on_abort
