@@ -196,7 +196,7 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
                                      static_cast<std::uint32_t>(ns % 1000000000), caplen, length};
     std::memcpy(dst, header, record_header_bytes);
     const auto n = static_cast<std::uint32_t>(record_header_bytes + caplen);
-    const queued q{timestamp, &f, static_cast<std::uint32_t>(out_used_), n, at, is_transmit};
+    queued q{timestamp, &f, static_cast<std::uint32_t>(out_used_), n, at, is_transmit};
     out_used_ += n;
     // After every record with the same or an earlier timestamp: ties keep their arrival order.
     // A reception (reported up to one wire time late) moves in front of the few younger
@@ -208,14 +208,14 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     }
     const auto pos = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(head_), pending_.end(), timestamp,
                                       [](ps_t t, const queued& e) { return t < e.timestamp; });
-    const std::uint32_t offset = pos->offset;
+    q.offset = pos->offset;
     // (std::rotate moves byte by byte: three block copies instead.)
     std::array<std::uint8_t, most> moved;
     std::memcpy(moved.data(), dst, n);
-    std::memmove(out_.data() + offset + n, out_.data() + offset, out_used_ - n - offset);
-    std::memcpy(out_.data() + offset, moved.data(), n);
+    std::memmove(out_.data() + q.offset + n, out_.data() + q.offset, out_used_ - n - q.offset);
+    std::memcpy(out_.data() + q.offset, moved.data(), n);
     for (auto e = pos; e != pending_.end(); ++e) e->offset += n;
-    pending_.insert(pos, {timestamp, &f, offset, n, at, is_transmit});
+    pending_.insert(pos, q);
 }
 
 void pcap_capture::advance(ps_t event_time) {
