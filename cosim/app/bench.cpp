@@ -88,6 +88,12 @@ const char* to_string(trace_mode m) { return m == trace_mode::off ? "off" : "pca
 // With --repeat, a case whose first run took longer than this is not run again: its run is
 // long enough to average the machine's interference out, and a full bench stays short.
 constexpr double repeat_wall_limit_s = 20;
+// Without --repeat, a case whose first run took less than this runs short_run_repeats times
+// instead: a run of a few tens of milliseconds moves by a good fraction with the machine's
+// interference, and the fastest of three samples is then a poor figure (star.yaml's 10 s,
+// about 25 ms, put its pcap ratio anywhere from 1.65 to 2.3 on the same commit).
+constexpr double short_run_wall_s = 0.1;
+constexpr int short_run_repeats = 10;
 
 struct run_result {
     std::string case_name;
@@ -124,6 +130,7 @@ struct bench_results {
     std::uint64_t first_reference_notifications = 0;   // each of them
     std::size_t reference_runs = 0;              // those and the one before every case run
     int repeat = 1;
+    bool repeat_given = false;   // --repeat: exactly that many runs of every case
     long baseline_rss_kib = 0;   // a forked child that does nothing: what every child starts with
     std::vector<run_result> runs;
 
@@ -468,8 +475,11 @@ void print_table(const bench_results& b, std::ostream& out) {
            "scenario's snap length).\n";
     if (b.repeat > 1)
         out << "Each row: the fastest (CPU) of " << b.repeat << " runs of the case (one when the first run took over "
-            << fixed(repeat_wall_limit_s, 0) << " s wall);\nthe other machines' load varies the time of a run: every "
-               "sample is in bench.json.\n";
+            << fixed(repeat_wall_limit_s, 0) << " s wall"
+            << (b.repeat_given ? std::string()
+                               : ", " + std::to_string(short_run_repeats) + " when under " +
+                                     fixed(short_run_wall_s, 1) + " s")
+            << ");\nthe other machines' load varies the time of a run: every sample is in bench.json.\n";
 }
 
 struct target_outcome {
@@ -527,7 +537,10 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
         for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + json_number(v[i]);
         return t + "]";
     };
-    out << "{\n  \"quick\": " << (b.quick ? "true" : "false") << ",\n  \"repeat\": " << b.repeat << ",\n";
+    out << "{\n  \"quick\": " << (b.quick ? "true" : "false") << ",\n  \"repeat\": " << b.repeat
+        << ",\n  \"repeat_given\": " << (b.repeat_given ? "true" : "false")
+        << ",\n  \"short_run_repeats\": " << (b.repeat_given || b.repeat == 1 ? 0 : short_run_repeats)
+        << ",\n  \"short_run_wall_s\": " << json_number(short_run_wall_s) << ",\n";
     out << "  \"reference\": {\"notifications\": " << b.reference_notifications
         << ", \"cpu_s\": " << json_number(b.reference_cpu_s) << ", \"wall_s\": " << json_number(b.reference_wall_s)
         << ", \"events_per_cpu_s\": " << json_number(b.reference_rate())
@@ -664,7 +677,9 @@ int cmd_bench(const std::vector<std::string>& args) {
         ("traces", po::value<std::string>()->default_value("both"), "which runs of each case: off, pcap or both")
         ("repeat,r", po::value<int>(),
          ("run the reference and every case N times and report the fastest run (default 3, 1 with --quick; a "
-          "case whose first run takes over " + fixed(repeat_wall_limit_s, 0) + " s runs once)").c_str())
+          "case whose first run takes over " + fixed(repeat_wall_limit_s, 0) + " s runs once; without --repeat, one "
+          "whose first run takes under " + fixed(short_run_wall_s, 1) + " s runs " + std::to_string(short_run_repeats) +
+          " times)").c_str())
         ("list", "list the cases and exit")
         ("keep-pcap", "keep the captures of the pcap runs under DIR/pcap/ (default: measured, then deleted)");
     po::variables_map vm;
@@ -677,8 +692,11 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "with traces off and with a pcap capture on every port, each in a child process of its own\n"
                      "and right after a short reference run (the machine's speed at that moment; the reference of\n"
                      "the ratios is the fastest of all reference runs).\n"
-                     "Each is run --repeat times (default 3) and the fastest run reported: on a shared machine the\n"
-                     "same run can take twice as long a minute later. bench.json keeps every run's time.\n"
+                     "Each is run --repeat times (default 3; "
+                  << short_run_repeats << " for a case whose first run takes under " << fixed(short_run_wall_s, 1)
+                  << " s) and\n"
+                     "the fastest run reported: on a shared machine the same run can take twice as long a minute\n"
+                     "later. bench.json keeps every run's time.\n"
                      "Prints one table (wall and CPU seconds, simulated seconds per wall second, kernel delta cycles,\n"
                      "process activations and network calendar events, frame-hops = frames crossing one link,\n"
                      "frame-hops per CPU second and its ratio to the reference, peak RSS, bytes per end system) and\n"
@@ -755,6 +773,7 @@ int cmd_bench(const std::vector<std::string>& args) {
     }
     b.repeat = b.quick ? 1 : 3;
     if (vm.count("repeat")) {
+        b.repeat_given = true;
         b.repeat = vm["repeat"].as<int>();
         if (b.repeat < 1 || b.repeat > 100) {
             std::cerr << "ttesim bench: --repeat must be 1..100, got " << b.repeat << "\n";
@@ -813,11 +832,12 @@ int cmd_bench(const std::vector<std::string>& args) {
         for (trace_mode mode : modes) {
             run_result best;
             std::vector<double> cpu_samples, wall_samples, reference_before_samples;
-            for (int k = 0; k < b.repeat; ++k) {
+            int runs = b.repeat;
+            for (int k = 0; k < runs; ++k) {
                 std::cerr << "bench: " << c.name << ", traces " << to_string(mode) << ", "
                           << (duration > 0 ? fixed(static_cast<double>(duration) / ps_per_s, 3) + " s simulated"
                                            : std::string("the file's duration"))
-                          << of_runs(k, b.repeat) << "\n";
+                          << of_runs(k, runs) << "\n";
                 // A short reference right before the run: the machine's speed at that moment (and
                 // one more candidate for the fastest reference).
                 const std::optional<child_outcome> ref = measure_reference(notifications / 4);
@@ -830,6 +850,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                 // A failed run is the one reported; otherwise the fastest.
                 if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
                 if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
+                if (k == 0 && runs > 1 && !b.repeat_given && r.wall_s < short_run_wall_s) runs = short_run_repeats;
             }
             best.cpu_samples = std::move(cpu_samples);
             best.wall_samples = std::move(wall_samples);

@@ -137,6 +137,25 @@ TEST(bench, repeat_reports_the_fastest_of_every_sample) {
     }
 }
 
+// Without --repeat, a case whose first run is shorter than 0.1 s wall runs 10 times instead of
+// 3 (a few tens of milliseconds move too much with the machine's load for three samples).
+// Whether star.yaml's 10 s is that short depends on the build (sanitizers): the rule is
+// checked against the first sample each run recorded.
+TEST(bench, short_runs_without_repeat_get_ten_samples) {
+    const std::string dir = scratch_dir("bench_short");
+    std::string out;
+    ASSERT_EQ(ttesim("bench --case star --traces off --out '" + dir + "'", &out), 0) << out;
+    const YAML::Node j = YAML::LoadFile(dir + "/bench.json");
+    EXPECT_EQ(j["repeat"].as<int>(), 3);
+    EXPECT_FALSE(j["repeat_given"].as<bool>());
+    EXPECT_EQ(j["short_run_repeats"].as<int>(), 10);
+    ASSERT_EQ(j["runs"].size(), 1u);
+    const YAML::Node walls = j["runs"][0]["wall_s_samples"];
+    const bool short_run = walls[0].as<double>() < j["short_run_wall_s"].as<double>();
+    EXPECT_EQ(walls.size(), short_run ? 10u : 3u) << "first run " << walls[0].as<double>() << " s wall";
+    EXPECT_EQ(j["runs"][0]["cpu_s_samples"].size(), walls.size());
+}
+
 TEST(bench, usage_errors_exit_two) {
     std::string out;
     EXPECT_EQ(ttesim("bench --case no_such_case --out '" + scratch_dir("bench_usage") + "'", &out), 2);
