@@ -91,7 +91,7 @@ constexpr double repeat_wall_limit_s = 20;
 // Without --repeat, a case whose first run took less than this runs short_run_repeats times
 // instead: a run of a few tens of milliseconds moves by a good fraction with the machine's
 // interference, and the fastest of three samples is then a poor figure (star.yaml's 10 s,
-// about 25 ms, put its pcap ratio anywhere from 1.65 to 2.3 on the same commit).
+// about 25 ms, put its pcap ratio at 1.65 and 2.27 in two full benches an hour apart).
 constexpr double short_run_wall_s = 0.1;
 constexpr int short_run_repeats = 10;
 
