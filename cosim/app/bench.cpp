@@ -134,6 +134,8 @@ struct bench_results {
     long baseline_rss_kib = 0;   // a forked child that does nothing: what every child starts with
     std::vector<run_result> runs;
 
+    // The default number of runs, so a case whose first run is short gets short_run_repeats.
+    bool extends_short_runs() const { return !repeat_given && repeat > 1; }
     double reference_rate() const {
         return reference_cpu_s > 0 ? static_cast<double>(reference_notifications) / reference_cpu_s : 0;
     }
@@ -476,9 +478,9 @@ void print_table(const bench_results& b, std::ostream& out) {
     if (b.repeat > 1)
         out << "Each row: the fastest (CPU) of " << b.repeat << " runs of the case (one when the first run took over "
             << fixed(repeat_wall_limit_s, 0) << " s wall"
-            << (b.repeat_given ? std::string()
-                               : ", " + std::to_string(short_run_repeats) + " when under " +
-                                     fixed(short_run_wall_s, 1) + " s")
+            << (b.extends_short_runs() ? ", " + std::to_string(short_run_repeats) + " when under " +
+                                             fixed(short_run_wall_s, 1) + " s"
+                                       : std::string())
             << ");\nthe other machines' load varies the time of a run: every sample is in bench.json.\n";
 }
 
@@ -539,7 +541,7 @@ void write_json(const bench_results& b, const std::vector<target_outcome>& ts, c
     };
     out << "{\n  \"quick\": " << (b.quick ? "true" : "false") << ",\n  \"repeat\": " << b.repeat
         << ",\n  \"repeat_given\": " << (b.repeat_given ? "true" : "false")
-        << ",\n  \"short_run_repeats\": " << (b.repeat_given || b.repeat == 1 ? 0 : short_run_repeats)
+        << ",\n  \"short_run_repeats\": " << (b.extends_short_runs() ? short_run_repeats : 0)
         << ",\n  \"short_run_wall_s\": " << json_number(short_run_wall_s) << ",\n";
     out << "  \"reference\": {\"notifications\": " << b.reference_notifications
         << ", \"cpu_s\": " << json_number(b.reference_cpu_s) << ", \"wall_s\": " << json_number(b.reference_wall_s)
@@ -850,7 +852,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                 // A failed run is the one reported; otherwise the fastest.
                 if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
                 if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
-                if (k == 0 && runs > 1 && !b.repeat_given && r.wall_s < short_run_wall_s) runs = short_run_repeats;
+                if (k == 0 && b.extends_short_runs() && r.wall_s < short_run_wall_s) runs = short_run_repeats;
             }
             best.cpu_samples = std::move(cpu_samples);
             best.wall_samples = std::move(wall_samples);
