@@ -160,7 +160,7 @@ void egress_port::try_start() {
         if (policy_ == integration_policy::preemption && !tt_q_.empty() && lower_in_progress) {
             preempt(now);
         }
-        arm(busy_until_);
+        arm(next_look());
         return;
     }
     current_.reset();
@@ -273,7 +273,29 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
     transport(tx_direct_, tx, txn);
     if (observer_) observer_->on_transmit(id_, *f, now, now + wire);
     current_ = std::move(f);
-    if (has_pending()) arm(busy_until_);
+    if (has_pending()) {
+        // At the end of the transmission an earlier wake-up stays (arm): replacing it would
+        // give this port's wake-up a new place among those due at the same instant (two
+        // ports of star.yaml's switch1 then swapped two captured starts at one instant).
+        const ps_t look = next_look();
+        if (look == busy_until_) arm(look);
+        else wake_.reschedule(look);
+    }
+}
+
+ps_t egress_port::next_look() const {
+    if (!tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty()) return busy_until_;
+    ps_t first = never;
+    for (std::size_t w = 0; w < rc_waiting_.size(); ++w) {
+        for (std::uint64_t bits = rc_waiting_[w]; bits != 0; bits &= bits - 1) {
+            const rc_queue& q = rc_[w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))];
+            if (q.last_start == -never) return busy_until_;
+            const ps_t eligible = q.last_start + q.bag;
+            if (eligible <= busy_until_) return busy_until_;
+            first = std::min(first, eligible);
+        }
+    }
+    return first;
 }
 
 void egress_port::preempt(ps_t now) {

@@ -103,6 +103,13 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     void preempt(ps_t now);
     void arm(ps_t at);
     bool has_pending() const;
+    // While the transmitter is busy: the first instant at which try_start() can do more
+    // than arm the port again. That is the end of the transmission, unless the port holds
+    // only RC frames whose BAG has not run out by then: then the first of their eligibility
+    // instants (woken at the end, the port would only arm that instant). After a start, such
+    // an instant replaces a wake-up armed earlier, which would find the port busy and do
+    // nothing but arm the end. A frame queued meanwhile arms the port as usual.
+    ps_t next_look() const;
     // End (sim time) of the free gap before the next TT reservation at `now`; `resume` gets
     // the instant the port may reconsider when the gap is too short.
     ps_t free_until(ps_t now, ps_t& resume);

@@ -55,6 +55,20 @@ TEST(rc_shaping, backlogged_vl_leaves_sender_and_switch_exactly_one_bag_apart) {
     EXPECT_EQ(b.stats->dropped(traffic_class::rc, drop_reason::rc_policing), 0u);
 }
 
+// A port that holds only RC frames still inside their BAG wakes once per frame, at the
+// eligibility instant, not also at the end of each transmission to find nothing it may send
+// (same frames, same instants: the test above). a's frames start at 0, 1, ... 19 ms: the one
+// at 0 from its production, the 19 others from a wake-up each.
+TEST(rc_shaping, a_port_waiting_for_the_bag_wakes_once_per_frame) {
+    test::bench b(scenario_text(false));
+    b.run();
+    const auto from_a = b.rec.sent_by(static_cast<std::uint16_t>(b.device("a")), traffic_class::rc, 20);
+    ASSERT_EQ(from_a.size(), 20u);
+    egress_port& port = b.top().device(static_cast<std::size_t>(b.device("a"))).port(0);
+    EXPECT_EQ(port.transmissions(), 20u);
+    EXPECT_EQ(port.activations(), 19u);   // was 38: 19 more at the ends of transmissions
+}
+
 TEST(rc_shaping, gaps_never_shrink_below_the_bag_when_best_effort_competes) {
     test::bench b(scenario_text(true));
     b.run();
