@@ -33,14 +33,16 @@ class ring {
     T pop_front() {
         T v = std::move(buf_[head_]);
         buf_[head_] = T{};
-        head_ = static_cast<std::uint32_t>(index(1));
-        --size_;
+        // Drained: start again at the first slot. A queue that holds a frame or two at a
+        // time then reuses the same cache line instead of walking its whole buffer (in a
+        // large network each new line of a queue was a cache miss at the next push).
+        head_ = --size_ == 0 ? 0 : static_cast<std::uint32_t>(index(1));
         return v;
     }
     T pop_back() {
         T v = std::move(back());
         back() = T{};
-        --size_;
+        if (--size_ == 0) head_ = 0;   // drained: as pop_front
         return v;
     }
     // Removes element i (0 = front), keeping the order of the rest.

@@ -58,5 +58,25 @@ TEST(ring, erase_keeps_the_order_of_the_rest) {
     expect_same(r, d);
 }
 
+// A drained ring starts again at its first slot (a queue holding a frame at a time keeps
+// using one cache line), whichever end emptied it; the order is unaffected.
+TEST(ring, a_drained_ring_starts_again_at_its_first_slot) {
+    ring<int> r;
+    r.push_back(1);
+    const int* first_slot = &r.front();
+    r.push_back(2);
+    EXPECT_EQ(r.pop_front(), 1);
+    EXPECT_EQ(r.pop_front(), 2);
+    r.push_back(3);
+    EXPECT_EQ(&r.front(), first_slot);
+    r.push_back(4);
+    EXPECT_EQ(r.pop_front(), 3);
+    EXPECT_EQ(r.pop_back(), 4);
+    r.push_back(5);
+    EXPECT_EQ(&r.front(), first_slot);
+    r.push_back(6);
+    EXPECT_EQ(r[1], 6);
+}
+
 } // namespace
 } // namespace tte
