@@ -16,7 +16,7 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
     rc_ids_ = ct_id_index(params_.rc, [](const sw_rc_vl& vl) { return vl.id; });
     for (const auto& vl : params_.tt) tt_state_.emplace_back(vl.period, vl.window_start, vl.window_end);
     for (const auto& vl : params_.rc) rc_state_.push_back({rc_policer(vl.min_gap), {}});
-    for (const auto& [mac, port] : params_.static_table) learn(mac, port);
+    for (const auto& [mac, port] : params_.static_table) macs_.learn(mac, port);
     for (std::size_t i = 0; i < params_.rc.size(); ++i) {
         const sw_rc_vl& vl = params_.rc[i];
         for (std::uint16_t p : vl.egress)
@@ -29,7 +29,7 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
     if (take_pcf(in_port, f, last_bit)) return;   // for this switch's CM role
     if (f->ethertype == ethertype_pcf) return relay_pcf(in_port, *f, last_bit, params_.cm_peer);   // no role: pass it on
     if (!params_.ct.is_critical(f->dst)) {
-        if (params_.learning) learn(f->src, in_port);
+        if (params_.learning) macs_.learn(f->src, in_port);
         const ps_t ready = last_bit + params_.technology_latency;
         pipeline_.push_back({ready, std::move(f), -1, in_port});
         if (pipeline_.size() == 1) pipeline_head_.notify_at(ready);
@@ -81,7 +81,7 @@ void tte_switch::release_delayed() {
 }
 
 void tte_switch::forward_be(std::uint16_t in_port, frame_ref f) {
-    const int out = f->dst == mac_address::broadcast() ? -1 : learned_port(f->dst);
+    const int out = f->dst == mac_address::broadcast() ? -1 : macs_.find(f->dst);
     if (out >= 0) {
         // A destination behind the ingress port: the frame does not leave again (IEEE 802.1D filtering).
         if (out == in_port) return drop(in_port, *f, drop_reason::no_route);
@@ -95,29 +95,6 @@ void tte_switch::forward_be(std::uint16_t in_port, frame_ref f) {
         if (!port(p).enqueue_be(f)) drop(p, *f, drop_reason::queue_full);
     }
     if (!sent) drop(in_port, *f, drop_reason::no_route);
-}
-
-std::size_t tte_switch::mac_position(std::uint64_t key) const {
-    return static_cast<std::size_t>(std::lower_bound(mac_keys_.begin(), mac_keys_.end(), key) - mac_keys_.begin());
-}
-
-int tte_switch::learned_port(const mac_address& m) const {
-    const std::uint64_t key = m.to_u64();
-    const std::size_t i = mac_position(key);
-    return i < mac_keys_.size() && mac_keys_[i] == key ? mac_ports_[i] : -1;
-}
-
-void tte_switch::learn(const mac_address& m, std::uint16_t port) {
-    if (m.is_multicast()) return;
-    const std::uint64_t key = m.to_u64();
-    const std::size_t i = mac_position(key);
-    if (i < mac_keys_.size() && mac_keys_[i] == key) {
-        mac_ports_[i] = port;
-        return;
-    }
-    const auto at = static_cast<std::ptrdiff_t>(i);
-    mac_keys_.insert(mac_keys_.begin() + at, key);
-    mac_ports_.insert(mac_ports_.begin() + at, port);
 }
 
 } // namespace tte

@@ -20,6 +20,7 @@
 #include "ttethernet/core/ring.h"
 #include "ttethernet/device/tte_device.h"
 #include "ttethernet/schedule/acceptance.h"
+#include "ttethernet/switch/mac_table.h"
 
 namespace tte {
 
@@ -61,9 +62,6 @@ class tte_switch : public tte_device {
     void receive_rc(std::size_t vl, std::uint16_t port, frame_ref f, ps_t local);
     void forward_be(std::uint16_t in_port, frame_ref f);
     void release_delayed();
-    int learned_port(const mac_address& m) const;
-    std::size_t mac_position(std::uint64_t key) const;   // where `key` is or would go in mac_keys_
-    void learn(const mac_address& m, std::uint16_t port);
 
     switch_params params_;
     std::vector<tt_acceptance> tt_state_;   // parallel to params_.tt
@@ -82,10 +80,7 @@ class tte_switch : public tte_device {
     ring<delayed> pipeline_;
     timer pipeline_head_;
     ct_id_index tt_ids_, rc_ids_;   // of params_.tt and params_.rc
-    // The learned (or static) MAC table: MACs sorted, and the port of each. Apart, so that
-    // the search of every best-effort frame reads only keys.
-    std::vector<std::uint64_t> mac_keys_;
-    std::vector<std::uint16_t> mac_ports_;
+    mac_table macs_;   // learned (or static)
 };
 
 } // namespace tte
