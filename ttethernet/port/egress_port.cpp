@@ -284,7 +284,8 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
 }
 
 ps_t egress_port::next_look() const {
-    if (!tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty()) return busy_until_;
+    // (Nothing queued at all, e.g. after a shutdown: the end, as before this rule.)
+    if (rc_waiting_count_ == 0 || !tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty()) return busy_until_;
     ps_t first = never;
     for (std::size_t w = 0; w < rc_waiting_.size(); ++w) {
         for (std::uint64_t bits = rc_waiting_[w]; bits != 0; bits &= bits - 1) {
