@@ -18,6 +18,7 @@ class tt_acceptance {
   public:
     tt_acceptance(ps_t period, ps_t window_start, ps_t window_end)
         : period_(period), start_(window_start), end_(window_end) {}
+    ps_t period() const { return period_; }
     // The period index of an accepted frame, or the reason it is dropped.
     std::optional<drop_reason> accept(ps_t local_arrival, std::int64_t& period_index) {
         const auto k = tt_period_of_arrival(local_arrival, period_, start_, end_);

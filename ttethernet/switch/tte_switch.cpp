@@ -14,14 +14,18 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
     std::sort(params_.rc.begin(), params_.rc.end(), [](auto& a, auto& b) { return a.id < b.id; });
     tt_ids_ = ct_id_index(params_.tt, [](const sw_tt_vl& vl) { return vl.id; });
     rc_ids_ = ct_id_index(params_.rc, [](const sw_rc_vl& vl) { return vl.id; });
-    for (const auto& vl : params_.tt) tt_state_.emplace_back(vl.period, vl.window_start, vl.window_end);
-    for (const auto& vl : params_.rc) rc_state_.push_back({rc_policer(vl.min_gap), {}});
-    for (const auto& [mac, port] : params_.static_table) macs_.learn(mac, port);
-    for (std::size_t i = 0; i < params_.rc.size(); ++i) {
-        const sw_rc_vl& vl = params_.rc[i];
-        for (std::uint16_t p : vl.egress)
-            rc_state_[i].queue.push_back(port(p).add_rc_queue(vl.egress_bag, vl.priority, vl.capacity));
+    for (const auto& vl : params_.tt) {
+        tt_state_.push_back({tt_acceptance(vl.period, vl.window_start, vl.window_end),
+                             static_cast<std::uint32_t>(tt_outs_.size()), static_cast<std::uint32_t>(vl.egress.size())});
+        for (const auto& [out, send] : vl.egress) tt_outs_.push_back({out, send});
     }
+    for (const auto& vl : params_.rc) {
+        rc_state_.push_back({rc_policer(vl.min_gap), static_cast<std::uint32_t>(rc_outs_.size()),
+                             static_cast<std::uint32_t>(vl.egress.size())});
+        for (std::uint16_t p : vl.egress)
+            rc_outs_.push_back({p, port(p).add_rc_queue(vl.egress_bag, vl.priority, vl.capacity)});
+    }
+    for (const auto& [mac, port] : params_.static_table) macs_.learn(mac, port);
 }
 
 void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {
@@ -46,11 +50,12 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
 }
 
 void tte_switch::receive_tt(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
-    const sw_tt_vl& vl = params_.tt[i];
+    tt_state& vl = tt_state_[i];
     std::int64_t k = 0;
-    if (const auto why = tt_state_[i].accept(local, k)) return drop(in_port, *f, *why);
-    const ps_t period_start = k * vl.period;
-    for (const auto& [out, send] : vl.egress) at_local(period_start + send, tt_send, out, f);
+    if (const auto why = vl.acceptance.accept(local, k)) return drop(in_port, *f, *why);
+    const ps_t period_start = k * vl.acceptance.period();
+    for (std::uint32_t e = vl.first_out; e < vl.first_out + vl.outs; ++e)
+        at_local(period_start + tt_outs_[e].send, tt_send, tt_outs_[e].port, f);
 }
 
 void tte_switch::receive_rc(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
@@ -72,10 +77,11 @@ void tte_switch::release_delayed() {
             forward_be(d.in_port, std::move(d.frame));
             continue;
         }
-        const sw_rc_vl& vl = params_.rc[static_cast<std::size_t>(d.rc_vl)];
         const rc_state& st = rc_state_[static_cast<std::size_t>(d.rc_vl)];
-        for (std::size_t e = 0; e < vl.egress.size(); ++e)
-            if (!port(vl.egress[e]).enqueue_rc(st.queue[e], d.frame)) drop(vl.egress[e], *d.frame, drop_reason::queue_full);
+        for (std::uint32_t e = st.first_out; e < st.first_out + st.outs; ++e) {
+            const rc_out& o = rc_outs_[e];
+            if (!port(o.port).enqueue_rc(o.queue, d.frame)) drop(o.port, *d.frame, drop_reason::queue_full);
+        }
     }
     if (!pipeline_.empty()) pipeline_head_.notify_at(pipeline_.front().ready);
 }

@@ -64,12 +64,30 @@ class tte_switch : public tte_device {
     void release_delayed();
 
     switch_params params_;
-    std::vector<tt_acceptance> tt_state_;   // parallel to params_.tt
+    // What a frame of a VL needs at this switch, per VL (parallel to params_.tt and
+    // params_.rc), its egress ports in one array for all VLs: a frame reads its VL's entry
+    // and its run of that array (two lines; the VL parameters with a vector of egress ports
+    // each, and a vector of queue indices for RC, were four in a large switch).
+    struct tt_out {
+        std::uint16_t port = 0;
+        ps_t send = 0;             // send offset from the period start
+    };
+    struct tt_state {
+        tt_acceptance acceptance;
+        std::uint32_t first_out = 0, outs = 0;   // its run of tt_outs_
+    };
+    std::vector<tt_state> tt_state_;
+    std::vector<tt_out> tt_outs_;
+    struct rc_out {
+        std::uint16_t port = 0;
+        std::int32_t queue = 0;    // the port's queue of this VL
+    };
     struct rc_state {
         rc_policer policer;
-        std::vector<int> queue;    // egress port queue index, parallel to sw_rc_vl::egress
+        std::uint32_t first_out = 0, outs = 0;   // its run of rc_outs_
     };
     std::vector<rc_state> rc_state_;
+    std::vector<rc_out> rc_outs_;
     // Frames in the technology-latency pipeline (constant latency keeps it in time order).
     struct delayed {
         ps_t ready = 0;

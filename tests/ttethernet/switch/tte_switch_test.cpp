@@ -127,6 +127,40 @@ TEST(tte_switch, tt_frames_outside_their_window_or_twice_per_period_are_dropped)
     EXPECT_EQ(b.rec.drops[3].why, drop_reason::unknown_ct_id);
 }
 
+// A multicast VL leaves on each of its egress ports (TT: at that port's own send offset),
+// and a VL's ports are its own, not its neighbour's in the table (each VL's ports are a run of
+// one array shared by all VLs).
+TEST(tte_switch, multicast_vls_leave_on_each_of_their_ports_at_their_own_offsets) {
+    switch_params p = base_params();
+    // TT 100: period 1 ms, window [100 us, 110 us], out on port 1 at 200 us and port 2 at 300 us.
+    p.tt.push_back({100, ps_per_ms, 100 * us, 110 * us, {{1, 200 * us}, {2, 300 * us}}});
+    // TT 101 (from h1): out on port 0 only, at 400 us.
+    p.tt.push_back({101, ps_per_ms, 100 * us, 110 * us, {{0, 400 * us}}});
+    // RC 200 to ports 1 and 2, RC 201 to port 0 only (no policing, no shaping).
+    p.rc.push_back({200, 0, 0, 0, 16, {1, 2}});
+    p.rc.push_back({201, 0, 0, 0, 16, {0}});
+    switch_bench b(p);
+    const ps_t to_last_bit = wire64 + prop;
+    b.hosts[0]->send_at(1105 * us - to_last_bit, b.ct_frame(100, 0, traffic_class::tt));
+    b.hosts[1]->send_at(1105 * us - to_last_bit, b.ct_frame(101, 1, traffic_class::tt));
+    b.hosts[0]->send_at(5000 * us, b.ct_frame(200, 2, traffic_class::rc));
+    b.hosts[1]->send_at(6000 * us, b.ct_frame(201, 3, traffic_class::rc));
+    sc_core::sc_start(to_sc(10 * ps_per_ms));
+
+    ASSERT_EQ(seqs(b.hosts[1]->inbox), (std::vector<std::uint32_t>{0, 2}));
+    ASSERT_EQ(seqs(b.hosts[2]->inbox), (std::vector<std::uint32_t>{0, 2}));
+    ASSERT_EQ(seqs(b.hosts[0]->inbox), (std::vector<std::uint32_t>{1, 3}));
+    // TT: the period of arrival (1 ms) plus each port's offset; RC: after the technology latency.
+    EXPECT_EQ(b.hosts[1]->inbox[0].last_bit, 1200 * us + wire64 + prop);
+    EXPECT_EQ(b.hosts[2]->inbox[0].last_bit, 1300 * us + wire64 + prop);
+    EXPECT_EQ(b.hosts[0]->inbox[0].last_bit, 1400 * us + wire64 + prop);
+    const ps_t rc_hop = wire64 + prop + latency + wire64 + prop;
+    EXPECT_EQ(b.hosts[1]->inbox[1].last_bit, 5000 * us + rc_hop);
+    EXPECT_EQ(b.hosts[2]->inbox[1].last_bit, 5000 * us + rc_hop);
+    EXPECT_EQ(b.hosts[0]->inbox[1].last_bit, 6000 * us + rc_hop);
+    EXPECT_TRUE(b.rec.drops.empty());
+}
+
 TEST(tte_switch, best_effort_floods_unknown_destinations_then_uses_learned_ports) {
     switch_bench b(base_params());
     const std::uint64_t A = 0x0a0000000001, B = 0x0a0000000002;
