@@ -10,11 +10,10 @@ namespace tte {
 end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_pool& pool, local_clock clock,
                        const std::vector<port_spec>& ports, const end_system_params& p)
     : tte_device(name, index, pool, clock, ports, /*end_system=*/true), params_(p) {
-    tt_seq_.assign(p.tt_send.size(), 0);
-    rc_seq_.assign(p.rc_send.size(), 0);
-    be_seq_.assign(p.be_flows.size(), 0);
+    for (const auto& vl : p.tt_send) tt_src_.push_back({vl, 0});
+    for (const auto& vl : p.rc_send) rc_src_.push_back({vl, 0, port(vl.port).add_rc_queue(vl.bag, vl.priority, vl.capacity)});
     for (const auto& f : p.be_flows)
-        be_rng_.emplace_back(p.seed, std::string(basename()) + "/be/" + std::to_string(f.flow));
+        be_src_.push_back({f, 0, random_stream(p.seed, std::string(basename()) + "/be/" + std::to_string(f.flow))});
     std::vector<es_tt_receive> tt_rx = p.tt_receive;
     std::vector<es_rc_receive> rc_rx = p.rc_receive;
     std::sort(tt_rx.begin(), tt_rx.end(), [](auto& a, auto& b) { return a.id < b.id; });
@@ -23,7 +22,6 @@ end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_
     rc_rx_ids_ = ct_id_index(rc_rx, [](const es_rc_receive& r) { return r.id; });
     for (const auto& r : tt_rx) tt_rx_.emplace_back(r.period, r.window_start, r.window_end);
     for (const auto& r : rc_rx) rc_rx_.emplace_back(r.min_gap);
-    for (const auto& rc : params_.rc_send) rc_queue_.push_back(port(rc.port).add_rc_queue(rc.bag, rc.priority, rc.capacity));
 }
 
 bool end_system::tt_allowed(sync_state s) const {
@@ -93,9 +91,9 @@ void end_system::deliver(const frame& f, ps_t last_bit) {
 }
 
 ps_t end_system::draw_gap(std::size_t flow) {
-    const es_be_flow& f = params_.be_flows[flow];
-    if (f.interval_min == f.interval_max) return f.interval_min;
-    return be_rng_[flow].uniform(f.interval_min, f.interval_max);
+    be_source& src = be_src_[flow];
+    if (src.flow.interval_min == src.flow.interval_max) return src.flow.interval_min;
+    return src.rng.uniform(src.flow.interval_min, src.flow.interval_max);
 }
 
 void end_system::hand_over(kind k, std::uint32_t index, frame_ref f, ps_t local_time) {
@@ -109,7 +107,7 @@ void end_system::hand_over(kind k, std::uint32_t index, frame_ref f, ps_t local_
 }
 
 void end_system::send_tt(std::uint32_t index, frame_ref f) {
-    const es_tt_send& vl = params_.tt_send[index];
+    const es_tt_send& vl = tt_src_[index].vl;
     // Checked when the frame reaches the controller: the state may change during the host's
     // software latency.
     if (role() && !tt_allowed(role()->state())) drop(vl.port, *f, drop_reason::not_synchronised);
@@ -117,12 +115,12 @@ void end_system::send_tt(std::uint32_t index, frame_ref f) {
 }
 
 void end_system::queue_rc(std::uint32_t index, frame_ref f) {
-    const es_rc_send& vl = params_.rc_send[index];
-    if (!port(vl.port).enqueue_rc(rc_queue_[index], f)) drop(vl.port, *f, drop_reason::queue_full);
+    const rc_source& src = rc_src_[index];
+    if (!port(src.vl.port).enqueue_rc(src.queue, f)) drop(src.vl.port, *f, drop_reason::queue_full);
 }
 
 void end_system::queue_be(std::uint32_t index, frame_ref f) {
-    const es_be_flow& fl = params_.be_flows[index];
+    const es_be_flow& fl = be_src_[index].flow;
     if (!port(fl.port).enqueue_be(f)) drop(fl.port, *f, drop_reason::queue_full);
 }
 
@@ -158,24 +156,27 @@ void end_system::on_action(ps_t local_time, action& a) {
     }
     case tt_dispatch: {
         if (a.arg != tt_epoch_) break;   // a plan that was stopped or replaced
-        const es_tt_send& vl = params_.tt_send[a.index];
-        frame_ref f = make_frame(traffic_class::tt, vl.id, tt_seq_[a.index]++, vl.size);
+        tt_source& src = tt_src_[a.index];
+        const es_tt_send& vl = src.vl;
+        frame_ref f = make_frame(traffic_class::tt, vl.id, src.seq++, vl.size);
         fill_payload(*f);
         hand_over(tt_handover, a.index, std::move(f), local_time);
         at_local(local_time + vl.period, tt_dispatch, a.index, {}, tt_epoch_);
         break;
     }
     case rc_produce: {
-        const es_rc_send& vl = params_.rc_send[a.index];
-        frame_ref f = make_frame(traffic_class::rc, vl.id, rc_seq_[a.index]++, vl.size);
+        rc_source& src = rc_src_[a.index];
+        const es_rc_send& vl = src.vl;
+        frame_ref f = make_frame(traffic_class::rc, vl.id, src.seq++, vl.size);
         fill_payload(*f);
         hand_over(rc_handover, a.index, std::move(f), local_time);
         at_local(local_time + vl.interval, rc_produce, a.index);
         break;
     }
     case be_produce: {
-        const es_be_flow& fl = params_.be_flows[a.index];
-        frame_ref f = make_frame(traffic_class::be, fl.flow, be_seq_[a.index]++, fl.size);
+        be_source& src = be_src_[a.index];
+        const es_be_flow& fl = src.flow;
+        frame_ref f = make_frame(traffic_class::be, fl.flow, src.seq++, fl.size);
         f->dst = fl.dst;
         hand_over(be_handover, a.index, std::move(f), local_time);
         at_local(local_time + draw_gap(a.index), be_produce, a.index);

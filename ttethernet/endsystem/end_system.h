@@ -116,10 +116,28 @@ class end_system : public tte_device {
 
     end_system_params params_;
     host_if* host_ = nullptr;
-    std::vector<std::uint32_t> tt_seq_, rc_seq_, be_seq_;
+    // Per sent VL and flow (parallel to params_.tt_send, rc_send, be_flows): its parameters
+    // and its running state in one entry, so that producing and handing over a frame reads one
+    // place (in a large network each of the separate vectors of sequence numbers, queue
+    // indices and random streams was another cache miss per frame).
+    struct tt_source {
+        es_tt_send vl;
+        std::uint32_t seq = 0;
+    };
+    struct rc_source {
+        es_rc_send vl;
+        std::uint32_t seq = 0;
+        int queue = -1;                          // the port's queue of this VL
+    };
+    struct be_source {
+        es_be_flow flow;
+        std::uint32_t seq = 0;
+        random_stream rng;                       // the gaps between frames
+    };
+    std::vector<tt_source> tt_src_;
+    std::vector<rc_source> rc_src_;
+    std::vector<be_source> be_src_;
     std::int64_t tt_epoch_ = 0;                  // TT dispatch actions of an older plan are void
-    std::vector<int> rc_queue_;                  // port queue index per RC VL
-    std::vector<random_stream> be_rng_;
     // Receive state per received VL, in CT-ID order; the index finds a CT-ID's entry.
     ct_id_index tt_rx_ids_, rc_rx_ids_;
     std::vector<tt_acceptance> tt_rx_;
