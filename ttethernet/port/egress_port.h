@@ -108,7 +108,8 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     // only RC frames whose BAG has not run out by then: then the first of their eligibility
     // instants (woken at the end, the port would only arm that instant). After a start, such
     // an instant replaces a wake-up armed earlier, which would find the port busy and do
-    // nothing but arm the end. A frame queued meanwhile arms the port as usual.
+    // nothing but arm the end; a frame queued while the port sends arms it for next_look()
+    // (an earlier wake-up stays: sc_event::notify semantics).
     ps_t next_look() const;
     // End (sim time) of the free gap before the next TT reservation at `now`; `resume` gets
     // the instant the port may reconsider when the gap is too short.
