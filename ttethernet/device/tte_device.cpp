@@ -105,12 +105,12 @@ void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t ind
     // no struct is built on the stack and read back at once as wider words than were
     // written (the processor cannot forward such stores to the load: a stall per action).
     std::uint32_t slot;
-    if (free_slots_.empty()) {
+    if (free_slot_ == no_slot) {
         slot = static_cast<std::uint32_t>(slots_.size());
         slots_.emplace_back();
     } else {
-        slot = free_slots_.back();
-        free_slots_.pop_back();
+        slot = free_slot_;
+        free_slot_ = slots_[slot].act.index;   // the next free one
     }
     pending& p = slots_[slot];
     p.epoch = epoch_;
@@ -212,7 +212,8 @@ void tte_device::serve_actions() {
         const std::uint32_t slot = pop_entry();
         // Moved out before it runs: the action may schedule others, which reuse slots.
         pending p = std::move(slots_[slot]);
-        free_slots_.push_back(slot);
+        slots_[slot].act.index = free_slot_;
+        free_slot_ = slot;
         if (p.epoch != epoch_ || !powered_) continue;
         if (p.act.kind >= first_base_kind) on_base_action(local, p.act);
         else on_action(local, p.act);

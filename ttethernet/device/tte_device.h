@@ -105,6 +105,9 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t activations() const;
     // Frames sent by all ports of this device (frame-hops).
     std::uint64_t transmissions() const;
+    // Slots for pending actions this device has made: the most that were pending at once
+    // (a served action's slot is reused).
+    std::size_t action_slots() const { return slots_.size(); }
 
   protected:
     // One pending action at a local time. Kinds below `first_base_kind` are the derived class's.
@@ -179,7 +182,11 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::vector<std::unique_ptr<egress_port>> ports_;
     std::vector<entry> heap_;
     std::vector<pending> slots_;
-    std::vector<std::uint32_t> free_slots_;
+    // The free slots, last freed first, as a list through the slots themselves (a free
+    // slot's act.index is the next one): taking or freeing one touches only the slot, where
+    // a separate vector of free indices was one more cache line per action.
+    static constexpr std::uint32_t no_slot = ~std::uint32_t{0};
+    std::uint32_t free_slot_ = no_slot;
     std::uint64_t seq_ = 0;
     std::uint64_t epoch_ = 0;
     timer action_due_;

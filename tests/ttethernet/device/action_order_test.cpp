@@ -66,5 +66,35 @@ TEST(action_order, by_local_time_then_by_scheduling_order) {
     }
 }
 
+// A role whose 24 timers re-arm themselves 1 ms later each time they fire.
+struct periodic_role : ordering_role {
+    using ordering_role::ordering_role;
+    void on_timer(std::uint32_t id) override {
+        ordering_role::on_timer(id);
+        ctx.set_timer(id, ctx.local_now() + ps_per_ms);
+    }
+};
+std::unique_ptr<sync_role> make_periodic_role(const sync_params&, sync_context& ctx, std::uint32_t) {
+    auto r = std::make_unique<periodic_role>(ctx);
+    g_role = r.get();
+    return r;
+}
+
+// A served action's slot is taken again by the next one: 24 timers firing 100 times each
+// use 24 slots (one per pending action), not 2,400.
+TEST(action_order, served_actions_give_their_slots_to_the_next_ones) {
+    frame_pool pool;
+    end_system es("es", 0, pool, local_clock(0), {{"none", port_params{}}}, end_system_params{});
+    sync_params p;
+    p.int_cycle_duration = ps_per_ms;
+    es.set_sync(p, pcf_config{}, &make_periodic_role, 0);
+    link_half wire("wire", link_params{});
+    es.port(0).tx.bind(wire.in);
+    wire.out.bind(es.port(0).rx);
+    sc_core::sc_start(to_sc(100 * ps_per_ms));
+    ASSERT_EQ(g_role->fired.size(), 100u * timers);   // at 100 us .. 140 us + k ms, k = 0 .. 99
+    EXPECT_EQ(es.action_slots(), timers);
+}
+
 } // namespace
 } // namespace tte
