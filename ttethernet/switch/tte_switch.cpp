@@ -50,16 +50,16 @@ void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/,
 }
 
 void tte_switch::receive_tt(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
-    tt_state& vl = tt_state_[i];
+    vl_state<tt_acceptance>& vl = tt_state_[i];
     std::int64_t k = 0;
-    if (const auto why = vl.acceptance.accept(local, k)) return drop(in_port, *f, *why);
-    const ps_t period_start = k * vl.acceptance.period();
+    if (const auto why = vl.rule.accept(local, k)) return drop(in_port, *f, *why);
+    const ps_t period_start = k * vl.rule.period();
     for (std::uint32_t e = vl.first_out; e < vl.first_out + vl.outs; ++e)
         at_local(period_start + tt_outs_[e].send, tt_send, tt_outs_[e].port, f);
 }
 
 void tte_switch::receive_rc(std::size_t i, std::uint16_t in_port, frame_ref f, ps_t local) {
-    if (!rc_state_[i].policer.accept(local)) return drop(in_port, *f, drop_reason::rc_policing);
+    if (!rc_state_[i].rule.accept(local)) return drop(in_port, *f, drop_reason::rc_policing);
     const ps_t ready = now_ps() + params_.technology_latency;
     pipeline_.push_back({ready, std::move(f), static_cast<std::int32_t>(i), in_port});
     if (pipeline_.size() == 1) pipeline_head_.notify_at(ready);
@@ -77,7 +77,7 @@ void tte_switch::release_delayed() {
             forward_be(d.in_port, std::move(d.frame));
             continue;
         }
-        const rc_state& st = rc_state_[static_cast<std::size_t>(d.rc_vl)];
+        const vl_state<rc_policer>& st = rc_state_[static_cast<std::size_t>(d.rc_vl)];
         for (std::uint32_t e = st.first_out; e < st.first_out + st.outs; ++e) {
             const rc_out& o = rc_outs_[e];
             if (!port(o.port).enqueue_rc(o.queue, d.frame)) drop(o.port, *d.frame, drop_reason::queue_full);

@@ -65,28 +65,26 @@ class tte_switch : public tte_device {
 
     switch_params params_;
     // What a frame of a VL needs at this switch, per VL (parallel to params_.tt and
-    // params_.rc), its egress ports in one array for all VLs: a frame reads its VL's entry
-    // and its run of that array (two lines; the VL parameters with a vector of egress ports
-    // each, and a vector of queue indices for RC, were four in a large switch).
+    // params_.rc): its acceptance rule (TT receive window, RC policer) and its run of one
+    // array of egress ports for all VLs. A frame reads its VL's entry and its run (two lines;
+    // the VL parameters with a vector of egress ports each, and a vector of queue indices for
+    // RC, were four in a large switch).
+    template <class Rule>
+    struct vl_state {
+        Rule rule;
+        std::uint32_t first_out = 0, outs = 0;
+    };
     struct tt_out {
         std::uint16_t port = 0;
         ps_t send = 0;             // send offset from the period start
     };
-    struct tt_state {
-        tt_acceptance acceptance;
-        std::uint32_t first_out = 0, outs = 0;   // its run of tt_outs_
-    };
-    std::vector<tt_state> tt_state_;
-    std::vector<tt_out> tt_outs_;
     struct rc_out {
         std::uint16_t port = 0;
         std::int32_t queue = 0;    // the port's queue of this VL
     };
-    struct rc_state {
-        rc_policer policer;
-        std::uint32_t first_out = 0, outs = 0;   // its run of rc_outs_
-    };
-    std::vector<rc_state> rc_state_;
+    std::vector<vl_state<tt_acceptance>> tt_state_;
+    std::vector<tt_out> tt_outs_;
+    std::vector<vl_state<rc_policer>> rc_state_;
     std::vector<rc_out> rc_outs_;
     // Frames in the technology-latency pipeline (constant latency keeps it in time order).
     struct delayed {

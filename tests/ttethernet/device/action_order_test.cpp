@@ -41,16 +41,23 @@ std::unique_ptr<sync_role> make_ordering_role(const sync_params&, sync_context& 
     return r;
 }
 
-TEST(action_order, by_local_time_then_by_scheduling_order) {
+// An end system hosting the role `make` builds (its port looped back), run for `duration`.
+struct role_bench {
     frame_pool pool;
-    end_system es("es", 0, pool, local_clock(0), {{"none", port_params{}}}, end_system_params{});
-    sync_params p;
-    p.int_cycle_duration = ps_per_ms;
-    es.set_sync(p, pcf_config{}, &make_ordering_role, 0);
-    link_half wire("wire", link_params{});
-    es.port(0).tx.bind(wire.in);
-    wire.out.bind(es.port(0).rx);
-    sc_core::sc_start(to_sc(ps_per_ms));
+    end_system es{"es", 0, pool, local_clock(0), {{"none", port_params{}}}, end_system_params{}};
+    link_half wire{"wire", link_params{}};
+    role_bench(tte_device::role_factory make, ps_t duration) {
+        sync_params p;
+        p.int_cycle_duration = ps_per_ms;
+        es.set_sync(p, pcf_config{}, make, 0);
+        es.port(0).tx.bind(wire.in);
+        wire.out.bind(es.port(0).rx);
+        sc_core::sc_start(to_sc(duration));
+    }
+};
+
+TEST(action_order, by_local_time_then_by_scheduling_order) {
+    role_bench b(&make_ordering_role, ps_per_ms);
 
     std::vector<std::uint32_t> order(timers);
     std::iota(order.begin(), order.end(), 0u);
@@ -83,17 +90,9 @@ std::unique_ptr<sync_role> make_periodic_role(const sync_params&, sync_context& 
 // A served action's slot is taken again by the next one: 24 timers firing 100 times each
 // use 24 slots (one per pending action), not 2,400.
 TEST(action_order, served_actions_give_their_slots_to_the_next_ones) {
-    frame_pool pool;
-    end_system es("es", 0, pool, local_clock(0), {{"none", port_params{}}}, end_system_params{});
-    sync_params p;
-    p.int_cycle_duration = ps_per_ms;
-    es.set_sync(p, pcf_config{}, &make_periodic_role, 0);
-    link_half wire("wire", link_params{});
-    es.port(0).tx.bind(wire.in);
-    wire.out.bind(es.port(0).rx);
-    sc_core::sc_start(to_sc(100 * ps_per_ms));
+    role_bench b(&make_periodic_role, 100 * ps_per_ms);
     ASSERT_EQ(g_role->fired.size(), 100u * timers);   // at 100 us .. 140 us + k ms, k = 0 .. 99
-    EXPECT_EQ(es.action_slots(), timers);
+    EXPECT_EQ(b.es.action_slots(), timers);
 }
 
 } // namespace
