@@ -14,6 +14,10 @@ end_system::end_system(sc_core::sc_module_name name, std::uint16_t index, frame_
     for (const auto& vl : p.rc_send) rc_src_.push_back({vl, 0, port(vl.port).add_rc_queue(vl.bag, vl.priority, vl.capacity)});
     for (const auto& f : p.be_flows)
         be_src_.push_back({f, 0, random_stream(p.seed, std::string(basename()) + "/be/" + std::to_string(f.flow))});
+    // The entries above are the VLs' and flows' only copy (params_ keeps the rest).
+    params_.tt_send = {};
+    params_.rc_send = {};
+    params_.be_flows = {};
     std::vector<es_tt_receive> tt_rx = p.tt_receive;
     std::vector<es_rc_receive> rc_rx = p.rc_receive;
     std::sort(tt_rx.begin(), tt_rx.end(), [](auto& a, auto& b) { return a.id < b.id; });
@@ -33,17 +37,15 @@ bool end_system::tt_allowed(sync_state s) const {
 void end_system::on_powered_on() {
     const ps_t now = clock_.local_now();
     if (tt_allowed(role() ? role()->state() : sync_state::init)) plan_tt();
-    for (std::uint32_t i = 0; i < params_.rc_send.size(); ++i)
-        at_local(std::max(params_.rc_send[i].start, now), rc_produce, i);
-    for (std::uint32_t i = 0; i < params_.be_flows.size(); ++i)
-        at_local(std::max(params_.be_flows[i].start, now), be_produce, i);
+    for (std::uint32_t i = 0; i < rc_src_.size(); ++i) at_local(std::max(rc_src_[i].vl.start, now), rc_produce, i);
+    for (std::uint32_t i = 0; i < be_src_.size(); ++i) at_local(std::max(be_src_[i].flow.start, now), be_produce, i);
 }
 
 void end_system::plan_tt() {
     ++tt_epoch_;
     const ps_t now = clock_.local_now();
-    for (std::uint32_t i = 0; i < params_.tt_send.size(); ++i) {
-        const es_tt_send& vl = params_.tt_send[i];
+    for (std::uint32_t i = 0; i < tt_src_.size(); ++i) {
+        const es_tt_send& vl = tt_src_[i].vl;
         // The first t >= now with t = offset (mod period).
         ps_t phase = (now - vl.offset) % vl.period;
         if (phase < 0) phase += vl.period;
@@ -127,10 +129,10 @@ void end_system::queue_be(std::uint32_t index, frame_ref f) {
 bool end_system::start_babble(std::uint16_t vl, ps_t interval, std::uint8_t fault) {
     babble_state b;
     bool found = false;
-    for (const es_tt_send& t : params_.tt_send)
-        if (t.id == vl) b.cls = traffic_class::tt, b.port = t.port, b.size = t.size, found = true;
-    for (const es_rc_send& r : params_.rc_send)
-        if (r.id == vl) b.cls = traffic_class::rc, b.port = r.port, b.size = r.size, found = true;
+    for (const tt_source& t : tt_src_)
+        if (t.vl.id == vl) b.cls = traffic_class::tt, b.port = t.vl.port, b.size = t.vl.size, found = true;
+    for (const rc_source& r : rc_src_)
+        if (r.vl.id == vl) b.cls = traffic_class::rc, b.port = r.vl.port, b.size = r.vl.size, found = true;
     if (!found || interval <= 0) return false;
     b.vl = vl;
     b.interval = interval;

@@ -116,9 +116,9 @@ class end_system : public tte_device {
 
     end_system_params params_;
     host_if* host_ = nullptr;
-    // Per sent VL and flow (parallel to params_.tt_send, rc_send, be_flows): its parameters
-    // and its running state in one entry, so that producing and handing over a frame reads one
-    // place (in a large network each of the separate vectors of sequence numbers, queue
+    // Per sent VL and flow (in the order of end_system_params' tt_send, rc_send, be_flows,
+    // which params_ no longer holds): its parameters and its running state in one entry, so
+    // that producing and handing over a frame reads one place (in a large network each of the separate vectors of sequence numbers, queue
     // indices and random streams was another cache miss per frame).
     struct tt_source {
         es_tt_send vl;

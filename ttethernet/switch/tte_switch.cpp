@@ -26,6 +26,12 @@ tte_switch::tte_switch(sc_core::sc_module_name name, std::uint16_t index, frame_
             rc_outs_.push_back({p, port(p).add_rc_queue(vl.egress_bag, vl.priority, vl.capacity)});
     }
     for (const auto& [mac, port] : params_.static_table) macs_.learn(mac, port);
+    // Construction input only: the ids, the per-VL entries, the egress arrays and the MAC
+    // table above hold what frames need (a large switch's VL list with its vectors of egress
+    // ports would stay in memory unread).
+    params_.tt = {};
+    params_.rc = {};
+    params_.static_table = {};
 }
 
 void tte_switch::receive(std::uint16_t in_port, frame_ref f, ps_t /*first_bit*/, ps_t last_bit) {

@@ -64,8 +64,8 @@ class tte_switch : public tte_device {
     void release_delayed();
 
     switch_params params_;
-    // What a frame of a VL needs at this switch, per VL (parallel to params_.tt and
-    // params_.rc): its acceptance rule (TT receive window, RC policer) and its run of one
+    // What a frame of a VL needs at this switch, per VL (in CT-ID order, as tt_ids_ and
+    // rc_ids_ index them): its acceptance rule (TT receive window, RC policer) and its run of one
     // array of egress ports for all VLs. A frame reads its VL's entry and its run (two lines;
     // the VL parameters with a vector of egress ports each, and a vector of queue indices for
     // RC, were four in a large switch).
@@ -90,12 +90,12 @@ class tte_switch : public tte_device {
     struct delayed {
         ps_t ready = 0;
         frame_ref frame;
-        std::int32_t rc_vl = -1;   // index into params_.rc, or -1 for BE
+        std::int32_t rc_vl = -1;   // index into rc_state_, or -1 for BE
         std::uint16_t in_port = 0;
     };
     ring<delayed> pipeline_;
     timer pipeline_head_;
-    ct_id_index tt_ids_, rc_ids_;   // of params_.tt and params_.rc
+    ct_id_index tt_ids_, rc_ids_;   // the CT-IDs of tt_state_ and rc_state_
     mac_table macs_;   // learned (or static)
 };
 
