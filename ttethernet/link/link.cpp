@@ -4,7 +4,9 @@ namespace tte {
 
 link_half::link_half(sc_core::sc_module_name name, const link_params& p)
     : sc_core::sc_module(name), in("in"), out("out"),
-      head_arrives_(this, [](void* self) { static_cast<link_half*>(self)->deliver(); }, &flight_), timing_(p.rate_bps),
+      head_arrives_(this, [](void* self) { static_cast<link_half*>(self)->deliver(); }, &flight_,
+                    hot_range(&flight_, &corrupt_rng_)),
+      timing_(p.rate_bps),
       params_(p) {
     in.bind(static_cast<eth_receiver_if&>(*this));
     out.bind(static_cast<eth_sender_if&>(*this));

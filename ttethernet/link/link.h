@@ -68,9 +68,9 @@ class link_half : public sc_core::sc_module, private eth_receiver_if, private et
 
     bool corrupts();
 
-    // What every frame reads, in two cache lines from a line's start (a large network
-    // misses each line at each visit).
-    alignas(64) ring<in_flight> flight_;
+    // What every frame reads, in three cache lines from a line's start (a large network
+    // misses each line at each visit), the frames in flight among them.
+    alignas(64) ring<in_flight, 2> flight_;   // rarely more than two frames on the wire
     timer head_arrives_;
     eth_direct out_direct_;   // the receiving port's entry point (see eth_direct)
     wire_timing timing_;

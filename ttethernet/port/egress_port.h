@@ -153,9 +153,9 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     int current_rc_ = -1;
     eth_direct tx_direct_;              // the outgoing link's entry point (see eth_direct)
     timer wake_;
-    ring<frame_ref> tt_q_;
-    ring<frame_ref> pcf_q_;
-    ring<frame_ref> be_q_;
+    ring<frame_ref, 1> tt_q_;   // inline slots: see ring (queues hold a frame or two)
+    ring<frame_ref, 1> pcf_q_;
+    ring<frame_ref, 2> be_q_;
     next_reservation next_tt_;
     wire_timing timing_;
     ps_t margin_;                       // params_.timely_block_margin

@@ -93,7 +93,7 @@ class tte_switch : public tte_device {
         std::int32_t rc_vl = -1;   // index into rc_state_, or -1 for BE
         std::uint16_t in_port = 0;
     };
-    ring<delayed> pipeline_;
+    ring<delayed, 2> pipeline_;   // inline slots: see ring
     timer pipeline_head_;
     ct_id_index tt_ids_, rc_ids_;   // the CT-IDs of tt_state_ and rc_state_
     mac_table macs_;   // learned (or static)

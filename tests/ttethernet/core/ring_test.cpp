@@ -1,15 +1,20 @@
 // ring: FIFO order across wrap-around, growth with wrapped contents, push_front at the
-// start of the storage, erase — checked against std::deque driven by the same operations.
+// start of the storage, erase — checked against std::deque driven by the same operations;
+// inline slots: where the entries live, the move to the heap and back, moves of rings.
 #include "ttethernet/core/ring.h"
 
 #include <deque>
+#include <memory>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 namespace tte {
 namespace {
 
-void expect_same(ring<int>& r, const std::deque<int>& d) {
+template <typename Ring>
+void expect_same(Ring& r, const std::deque<int>& d) {
     ASSERT_EQ(r.size(), d.size());
     for (std::size_t i = 0; i < d.size(); ++i) EXPECT_EQ(r[i], d[i]) << "element " << i;
     if (!d.empty()) {
@@ -76,6 +81,98 @@ TEST(ring, a_drained_ring_starts_again_at_its_first_slot) {
     EXPECT_EQ(&r.front(), first_slot);
     r.push_back(6);
     EXPECT_EQ(r[1], 6);
+}
+
+// Whether `p` lies inside the object `o` (an inline slot) or elsewhere (heap storage).
+template <typename O, typename T>
+bool inside(const O& o, const T* p) {
+    const auto* b = reinterpret_cast<const char*>(&o);
+    const auto* q = reinterpret_cast<const char*>(p);
+    return q >= b && q + sizeof(T) <= b + sizeof(O);
+}
+
+// The same operations as a plain ring, on every inline capacity: order across wrap-around,
+// growth out of the inline slots while wrapped, push_front and erase.
+template <typename Ring>
+void drive_like_a_deque() {
+    Ring r;
+    std::deque<int> d;
+    int next = 0;
+    for (int round = 0; round < 3; ++round) {
+        r.push_back(next); d.push_back(next++);
+        r.push_front(next); d.push_front(next++);   // wraps to the last slot
+        expect_same(r, d);
+        for (int i = 0; i < 11; ++i) { r.push_back(next); d.push_back(next++); expect_same(r, d); }
+        r.erase(3); d.erase(d.begin() + 3);
+        expect_same(r, d);
+        for (int i = 0; i < 9; ++i) { EXPECT_EQ(r.pop_front(), d.front()); d.pop_front(); }
+        EXPECT_EQ(r.pop_back(), d.back()); d.pop_back();
+        expect_same(r, d);
+        while (!d.empty()) { EXPECT_EQ(r.pop_front(), d.front()); d.pop_front(); }
+        EXPECT_TRUE(r.empty());
+    }
+}
+
+TEST(ring, inline_slots_keep_the_fifo_order) {
+    drive_like_a_deque<ring<int, 1>>();
+    drive_like_a_deque<ring<int, 2>>();
+    drive_like_a_deque<ring<int, 4>>();
+}
+
+// Up to Inline entries live in the ring itself; a burst moves them to the heap, the drained
+// ring comes back into its own slots and keeps the heap storage for the next burst (the same
+// storage: no allocation).
+TEST(ring, entries_live_inside_the_ring_until_a_burst_and_again_after_it) {
+    ring<int, 2> r;
+    r.push_back(1);
+    r.push_back(2);
+    EXPECT_TRUE(inside(r, &r.front()));
+    EXPECT_TRUE(inside(r, &r.back()));
+    r.push_back(3);   // a third: to the heap
+    EXPECT_FALSE(inside(r, &r.front()));
+    const int* burst_storage = &r.front();
+    EXPECT_EQ(r.pop_front(), 1);
+    EXPECT_FALSE(inside(r, &r.front()));   // not drained yet: stays where it is
+    EXPECT_EQ(r.pop_front(), 2);
+    EXPECT_EQ(r.pop_front(), 3);
+    r.push_back(4);
+    EXPECT_TRUE(inside(r, &r.front()));
+    r.push_back(5);
+    r.push_back(6);
+    EXPECT_EQ(&r.front(), burst_storage);
+    EXPECT_EQ(r.pop_front(), 4);
+    EXPECT_EQ(r.pop_back(), 6);
+    EXPECT_EQ(r.pop_back(), 5);
+    r.push_front(7);
+    EXPECT_TRUE(inside(r, &r.front()));
+}
+
+// A moved ring (e.g. inside a growing vector) keeps its entries in order, inline or on the
+// heap, and the source is left empty; a popped slot lets go of its entry at once.
+TEST(ring, moves_keep_the_entries_and_popped_slots_let_go) {
+    auto shared = std::make_shared<int>(42);
+    std::vector<ring<std::shared_ptr<int>, 2>> rings(1);
+    rings[0].push_back(shared);
+    rings[0].push_back(std::make_shared<int>(43));
+    rings.emplace_back();
+    for (int i = 0; i < 5; ++i) rings[1].push_back(std::make_shared<int>(100 + i));   // on the heap
+    for (int i = 0; i < 8; ++i) rings.emplace_back();   // the vector grows: every ring moves
+    ASSERT_EQ(rings[0].size(), 2u);
+    EXPECT_TRUE(inside(rings[0], &rings[0].front()));
+    EXPECT_EQ(*rings[0][0], 42);
+    EXPECT_EQ(*rings[0][1], 43);
+    ASSERT_EQ(rings[1].size(), 5u);
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(*rings[1][static_cast<std::size_t>(i)], 100 + i);
+    EXPECT_EQ(shared.use_count(), 2);   // moved, not copied
+    ring<std::shared_ptr<int>, 2> moved = std::move(rings[0]);
+    EXPECT_TRUE(rings[0].empty());
+    EXPECT_EQ(shared.use_count(), 2);
+    EXPECT_EQ(*moved.pop_front(), 42);
+    EXPECT_EQ(shared.use_count(), 1);
+    rings[0] = std::move(rings[1]);
+    EXPECT_TRUE(rings[1].empty());
+    EXPECT_EQ(*rings[0].front(), 100);
+    EXPECT_EQ(rings[0].size(), 5u);
 }
 
 } // namespace
