@@ -34,27 +34,38 @@ struct pcf_fields {
 
 class frame_pool;
 
-struct frame {
-    // --- on the wire ---
-    mac_address dst;
-    mac_address src;
+// The fields every hop reads (the pool's reference count among them) share the first cache
+// line, the frame starting one: in a large network each line of a frame a hop visits is a
+// cache miss (the count was in the last of three lines, the size in the first). The
+// application data and the PCF fields follow.
+struct alignas(64) frame {
+  private:
+    friend class frame_pool;
+    friend class frame_ref;
+    frame_pool* owner_ = nullptr;
+    std::uint32_t refs_ = 0;
+
+  public:
+    // On the wire, but for the fields marked "metadata" (simulation only).
     // TT/RC frames carry an 802.3 length (payload bytes, <= 1500) as DTU does; PCFs 0x891d;
     // BE frames an EtherType (default 0x88b5, IEEE local experimental).
     std::uint16_t ethertype = 0;
     std::uint16_t size = min_frame_bytes;   // bytes incl. FCS, 64..1518
-    traffic_class cls = traffic_class::be;
+    mac_address dst;
+    mac_address src;
     std::uint16_t vl = 0;                   // CT-ID (TT/RC/PCF) or BE flow number
-    std::uint32_t seq = 0;                  // per VL / flow, from 0
-    ps_t created = 0;                       // when the sender's application produced it
+    traffic_class cls = traffic_class::be;
     std::uint8_t data_len = 0;              // application data after the ttesim header
+    std::uint32_t seq = 0;                  // per VL / flow, from 0
+    std::uint16_t source_device = 0;        // metadata
+    std::uint8_t fault = 0;                 // metadata: a scripted fault made this frame (babbling): its number + 1
+    ps_t created = 0;                       // when the sender's application produced it
+    ps_t source_tx = -1;                    // metadata: first bit leaving the source end system
+    ps_t residence_start = 0;               // metadata: PCF: local time it entered the device holding it
+
+    // On the wire, read for few frames.
     std::array<std::uint8_t, 64> data{};
     pcf_fields pcf;
-
-    // --- simulation metadata (never on the wire) ---
-    ps_t source_tx = -1;                    // first bit leaving the source end system
-    std::uint16_t source_device = 0;
-    ps_t residence_start = 0;               // PCF: local time it entered the device holding it
-    std::uint8_t fault = 0;                 // a scripted fault made this frame (babbling): its number + 1
 
     // Copies every field but the pool bookkeeping (a relayed PCF is a new frame).
     void assign_fields(const frame& o) {
@@ -64,12 +75,6 @@ struct frame {
         owner_ = owner;
         refs_ = refs;
     }
-
-  private:
-    friend class frame_pool;
-    friend class frame_ref;
-    frame_pool* owner_ = nullptr;
-    std::uint32_t refs_ = 0;
 };
 
 // Bytes of the ttesim payload header (frame_codec): magic "TS", version, class, vl, seq, created.
