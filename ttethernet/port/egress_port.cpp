@@ -34,9 +34,8 @@ egress_port::egress_port(sc_core::sc_module_name name, const port_params& p, por
       blocks_for_tt_(p.policy == integration_policy::timely_block && !p.tt_slots.empty()),
       wake_(this, [](void* self) { static_cast<egress_port*>(self)->service(); }, &busy_until_,
             hot_range(&busy_until_, &transmissions_)),
-      timing_(p.rate_bps),
       margin_(p.timely_block_margin), pcf_capacity_(p.pcf_capacity), be_capacity_(p.be_capacity), clock_(clock),
-      owner_(owner), id_(id), params_(p) {
+      timing_(p.rate_bps), owner_(owner), id_(id), params_(p) {
     tx.bind(static_cast<eth_sender_if&>(*this));
     rx.bind(static_cast<eth_receiver_if&>(*this));
 }

@@ -157,10 +157,12 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     ring<frame_ref, 1> pcf_q_;
     ring<frame_ref, 2> be_q_;
     next_reservation next_tt_;
-    wire_timing timing_;
     ps_t margin_;                       // params_.timely_block_margin
     std::uint32_t pcf_capacity_, be_capacity_;
     const local_clock& clock_;
+    // All that a reception (accept) reads, in one line: the receiving port is visited for
+    // that alone (they were two lines).
+    wire_timing timing_;
     network_observer* observer_ = nullptr;
     frame_receiver& owner_;
     port_id id_;
