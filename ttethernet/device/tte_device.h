@@ -136,7 +136,9 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     frame_ref new_frame() { return pool_.acquire(); }
     const mac_address& mac() const { return mac_; }
 
-    local_clock clock_;
+    // From a line's start: with index_ and powered_ below, the one line a frame's reception
+    // reads of the device's own fields besides role_ (a large network misses each line).
+    alignas(64) local_clock clock_;
     network_observer* observer_ = nullptr;
 
   private:

@@ -114,8 +114,15 @@ class end_system : public tte_device {
     void queue_rc(std::uint32_t index, frame_ref f);
     void queue_be(std::uint32_t index, frame_ref f);
 
+    // What a reception reads (besides the VL's entry): the host, the CT-ID indexes and the
+    // receive rules, then the MAC and CT marker at the start of params_, from a line's start
+    // (they were five lines apart in a large network's cold objects, each a miss per frame).
+    alignas(64) host_if* host_ = nullptr;
+    // Receive state per received VL, in CT-ID order; the index finds a CT-ID's entry.
+    ct_id_index tt_rx_ids_, rc_rx_ids_;
+    std::vector<tt_acceptance> tt_rx_;
+    std::vector<rc_policer> rc_rx_;
     end_system_params params_;
-    host_if* host_ = nullptr;
     // Per sent VL and flow (in the order of end_system_params' tt_send, rc_send, be_flows,
     // which params_ no longer holds): its parameters and its running state in one entry, so
     // that producing and handing over a frame reads one place (in a large network each of the separate vectors of sequence numbers, queue
@@ -138,10 +145,6 @@ class end_system : public tte_device {
     std::vector<rc_source> rc_src_;
     std::vector<be_source> be_src_;
     std::int64_t tt_epoch_ = 0;                  // TT dispatch actions of an older plan are void
-    // Receive state per received VL, in CT-ID order; the index finds a CT-ID's entry.
-    ct_id_index tt_rx_ids_, rc_rx_ids_;
-    std::vector<tt_acceptance> tt_rx_;
-    std::vector<rc_policer> rc_rx_;
     struct babble_state {
         traffic_class cls = traffic_class::tt;
         std::uint16_t vl = 0, port = 0;
