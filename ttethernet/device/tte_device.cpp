@@ -12,7 +12,7 @@ tte_device::tte_device(sc_core::sc_module_name name, std::uint16_t index, frame_
                        const std::vector<port_spec>& ports, bool end_system)
     : sc_core::sc_module(name), clock_(clock), index_(index), end_system_(end_system), pool_(pool),
       action_due_(this, [](void* self) { static_cast<tte_device*>(self)->serve_actions(); }, &clock_,
-                  hot_range(&clock_, &role_)),
+                  hot_range(&clock_, heap_.inline_storage() + (prefetched_entries - 1))),
       clock_news_(this, [](void* self) { static_cast<tte_device*>(self)->tell_clock_listeners(); }) {
     clock_news_.set_external(true);
     for (const port_spec& p : ports) {
@@ -118,7 +118,7 @@ void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t ind
     p.act.index = index;
     p.act.frame = std::move(frame);
     p.act.arg = arg;
-    push_entry(local_time, seq_++, slot);
+    push_entry(local_time, seq_++, slot, kind);
     if (armed_local_ < 0 || local_time < armed_local_) arm_actions();
 }
 
@@ -129,14 +129,15 @@ bool before(ps_t local, std::uint64_t seq, ps_t other_local, std::uint64_t other
 }
 } // namespace
 
-void tte_device::place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot) {
+void tte_device::place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind) {
     entry& e = heap_[i];
     e.local = local;
     e.seq = seq;
     e.slot = slot;
+    e.kind = kind;
 }
 
-void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot) {
+void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind) {
     std::size_t i = heap_.size();
     heap_.emplace_back();
     while (i > 0) {
@@ -146,7 +147,7 @@ void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot) {
         heap_[i] = up;
         i = parent;
     }
-    place_entry(i, local, seq, slot);
+    place_entry(i, local, seq, slot, kind);
 }
 
 std::uint32_t tte_device::pop_entry() {
@@ -157,6 +158,7 @@ std::uint32_t tte_device::pop_entry() {
         const ps_t local = heap_[n].local;
         const std::uint64_t seq = heap_[n].seq;
         const std::uint32_t last_slot = heap_[n].slot;
+        const std::uint32_t last_kind = heap_[n].kind;
         std::size_t i = 0;
         for (std::size_t child = 1; child < n; child = 2 * i + 1) {
             if (child + 1 < n && before(heap_[child + 1].local, heap_[child + 1].seq, heap_[child].local, heap_[child].seq))
@@ -166,7 +168,7 @@ std::uint32_t tte_device::pop_entry() {
             heap_[i] = c;
             i = child;
         }
-        place_entry(i, local, seq, last_slot);
+        place_entry(i, local, seq, last_slot, last_kind);
     }
     heap_.pop_back();
     return slot;
@@ -330,7 +332,7 @@ void tte_device::step_clock(ps_t delta, const char* why) {
     // timers stay at their local times: they are positions in the integration cycle.)
     bool moved = false;
     for (entry& e : heap_)
-        if (slots_[e.slot].act.kind == pcf_permanent) {
+        if (e.kind == pcf_permanent) {   // (the heap's own copy: the slots stay out of the cache)
             e.local += delta;
             moved = true;
         }

@@ -21,6 +21,7 @@
 
 #include "ttethernet/clock/local_clock.h"
 #include "ttethernet/core/calendar.h"
+#include "ttethernet/core/inline_vector.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/core/random.h"
 #include "ttethernet/port/egress_port.h"
@@ -151,14 +152,15 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
         ps_t local = 0;
         std::uint64_t seq = 0;
         std::uint32_t slot = 0;    // index into slots_
+        std::uint32_t kind = 0;    // the action's kind (a step of the clock looks for PCFs: step_clock)
     };
     struct pending {
         std::uint64_t epoch = 0;   // actions of an earlier life (before a failure) are void
         action act;
     };
     void serve_actions();
-    void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot);
-    void place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot);
+    void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
+    void place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
     std::uint32_t pop_entry();   // the earliest entry's slot
     void arm_actions();
     void on_base_action(ps_t local_time, action& a);
@@ -182,7 +184,6 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     bool powered_ = false;
     frame_pool& pool_;
     std::vector<std::unique_ptr<egress_port>> ports_;
-    std::vector<entry> heap_;
     std::vector<pending> slots_;
     // The free slots, last freed first, as a list through the slots themselves (a free
     // slot's act.index is the next one): taking or freeing one touches only the slot, where
@@ -200,6 +201,12 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t armed_version_ = 0;
     std::uint64_t activations_ = 0;
     std::unique_ptr<sync_role> role_;
+    // The pending actions' heap, its first entries inside the device, right after the fields
+    // above: an end system's dozen entries and the top of a switch's heap are prefetched with
+    // them (a separate buffer was a cache miss or two per action in a large network).
+    static constexpr std::uint32_t inline_entries = 16;
+    static constexpr std::uint32_t prefetched_entries = 7;   // the root, its children and grandchildren
+    inline_vector<entry, inline_entries> heap_;
 
     mac_address mac_;
     std::vector<clock_listener> clock_listeners_;
