@@ -64,7 +64,7 @@ int egress_port::add_rc_queue(ps_t bag, std::uint8_t priority, std::uint32_t cap
     q.priority = priority;
     q.capacity = capacity;
     rc_.push_back(std::move(q));
-    rc_waiting_.resize((rc_.size() + 63) / 64, 0);
+    while (rc_waiting_.size() < (rc_.size() + 63) / 64) rc_waiting_.emplace_back();
     return static_cast<int>(rc_.size() - 1);
 }
 

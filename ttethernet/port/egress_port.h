@@ -20,6 +20,7 @@
 
 #include "ttethernet/clock/local_clock.h"
 #include "ttethernet/core/calendar.h"
+#include "ttethernet/core/inline_vector.h"
 #include "ttethernet/core/observer.h"
 #include "ttethernet/core/ring.h"
 #include "ttethernet/link/eth_protocol.h"
@@ -171,8 +172,8 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     std::uint64_t transmissions_ = 0;
     // Bit i set while rc_[i] holds a frame: arbitration visits only those queues, in index
     // order as before (a port of a large switch carries many RC VLs, mostly idle ones, and
-    // each rc_queue is a cache line of its own).
-    std::vector<std::uint64_t> rc_waiting_;
+    // each rc_queue is a cache line of its own). The first word (64 queues) inside the port.
+    inline_vector<std::uint64_t, 1> rc_waiting_;
     std::vector<rc_queue> rc_;
 
     // Read rarely: the TT reservations (free_until, when next_tt_ has passed), the rest at
