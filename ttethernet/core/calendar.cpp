@@ -1,6 +1,8 @@
 #include "ttethernet/core/calendar.h"
 
+#include <algorithm>
 #include <cassert>
+#include <stdexcept>
 
 namespace tte {
 
@@ -30,7 +32,22 @@ calendar::calendar(sc_core::sc_module_name name) : sc_core::sc_module(name) {
 }
 
 std::uint32_t calendar::add_timer(void* owner, callback fn, const void* hot, std::uint32_t hot_bytes) {
-    targets_.push_back({fn, owner, hot, hot_bytes});
+    target t;
+    t.owner = owner;
+    auto known = std::find(callbacks_.begin(), callbacks_.end(), fn);
+    if (known == callbacks_.end()) {
+        if (callbacks_.size() > std::numeric_limits<std::uint16_t>::max())
+            throw std::length_error("calendar: more than 65536 distinct timer callbacks");
+        callbacks_.push_back(fn);
+        known = callbacks_.end() - 1;
+    }
+    t.fn = static_cast<std::uint16_t>(known - callbacks_.begin());
+    const std::ptrdiff_t offset = static_cast<const char*>(hot) - static_cast<const char*>(owner);
+    if (hot != nullptr && offset >= 0 && offset <= std::numeric_limits<std::uint16_t>::max()) {
+        t.hot_offset = static_cast<std::uint16_t>(offset);
+        t.hot_bytes = static_cast<std::uint16_t>(std::min<std::uint32_t>(hot_bytes, 1024));
+    }
+    targets_.push_back(t);
     pos_.push_back(npos);
     return static_cast<std::uint32_t>(targets_.size() - 1);
 }
@@ -198,12 +215,13 @@ void calendar::fire_head() {
         const std::size_t next = earliest_child(0);
         const target& n = targets_[heap_[next].id];
         // Every line the range touches (the range need not start a line).
-        const auto first = reinterpret_cast<std::uintptr_t>(n.hot) & ~std::uintptr_t{63};
-        const auto end = reinterpret_cast<std::uintptr_t>(n.hot) + n.hot_bytes;
-        if (n.hot)
+        const auto hot = reinterpret_cast<std::uintptr_t>(n.owner) + n.hot_offset;
+        const auto first = hot & ~std::uintptr_t{63};
+        const auto end = hot + n.hot_bytes;
+        if (n.hot_bytes != 0)
             for (std::uintptr_t line = first; line < end; line += 64) __builtin_prefetch(reinterpret_cast<const void*>(line));
     }
-    t.fn(t.owner);
+    callbacks_[t.fn](t.owner);
     if (firing_ == id) {   // not re-armed or cancelled
         firing_ = npos;
         remove_at(pos_[id]);

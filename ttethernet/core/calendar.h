@@ -47,8 +47,10 @@ class calendar : public sc_core::sc_module {
     static calendar* find();
 
     // `hot`: where the callback starts reading its owner (its per-event fields), for the
-    // prefetch described at fire_head(); nullptr: none.
-    // `hot_bytes`: how many bytes from `hot` on (a line of 64 bytes is prefetched per 64).
+    // prefetch described at fire_head(); nullptr: none (also when it lies outside the
+    // owner's first 64 KiB).
+    // `hot_bytes`: how many bytes from `hot` on, at most 1 KiB (a line of 64 bytes is
+    // prefetched per 64).
     static constexpr std::uint32_t default_hot_bytes = 128;   // two lines
     std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr,
                             std::uint32_t hot_bytes = default_hot_bytes);
@@ -82,11 +84,15 @@ class calendar : public sc_core::sc_module {
         std::uint32_t seq = 0;
         std::uint32_t id = 0;
     };
+    // 16 bytes, four per cache line: every event reads its timer's entry, and a large
+    // network's thousands of them do not stay in the cache (they were 32 bytes). The
+    // callback is an index into callbacks_ (a handful of distinct functions), the hot range
+    // an offset into the owner.
     struct target {
-        callback fn = nullptr;
         void* owner = nullptr;
-        const void* hot = nullptr;
-        std::uint32_t hot_bytes = 0;
+        std::uint16_t fn = 0;           // callbacks_[fn]
+        std::uint16_t hot_offset = 0;   // the hot range starts at owner + hot_offset
+        std::uint16_t hot_bytes = 0;    // 0: none
         bool external = false;
     };
     static bool before(const key& a, const key& b) {
@@ -116,6 +122,7 @@ class calendar : public sc_core::sc_module {
     std::vector<key> heap_;
     std::vector<std::uint32_t> pos_;     // per timer: its index in heap_, or npos
     std::vector<target> targets_;        // per timer
+    std::vector<callback> callbacks_;    // the distinct callbacks of all timers
     std::uint32_t seq_ = 0;
     static constexpr ps_t never = std::numeric_limits<ps_t>::max();
     ps_t armed_at_ = never;              // the kernel event's pending time
