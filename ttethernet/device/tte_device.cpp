@@ -226,7 +226,7 @@ void tte_device::serve_actions() {
 void tte_device::on_base_action(ps_t local_time, action& a) {
     switch (a.kind) {
     case sync_timer:
-        if (role_ && static_cast<std::uint64_t>(a.arg) == timer_generation_[a.index]) role_->on_timer(a.index);
+        if (role_ && static_cast<std::uint32_t>(a.arg) == generation(a.index)) role_->on_timer(a.index);
         break;
     case pcf_permanent:
         if (role_) role_->on_permanent({a.frame->pcf, local_time, static_cast<std::uint16_t>(a.index)});
@@ -283,11 +283,12 @@ void tte_device::relay_pcf(std::uint16_t in_port, const frame& f, ps_t last_bit,
 // --- sync_context --------------------------------------------------------------------------
 
 void tte_device::set_timer(std::uint32_t id, ps_t at) {
-    const std::uint64_t gen = ++timer_generation_[id];
+    // 32 bits: an action void by 2^32 re-arms of its timer would have to stay pending that long.
+    const std::uint32_t gen = ++generation(id);
     at_local(at, sync_timer, id, {}, static_cast<std::int64_t>(gen));
 }
 
-void tte_device::cancel_timer(std::uint32_t id) { ++timer_generation_[id]; }
+void tte_device::cancel_timer(std::uint32_t id) { ++generation(id); }
 
 void tte_device::dispatch_pcf(const pcf_fields& given) {
     if (!pcf_fault_.active) return send_pcf(given);

@@ -201,6 +201,14 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint64_t armed_version_ = 0;
     std::uint64_t activations_ = 0;
     std::unique_ptr<sync_role> role_;
+    // Per role timer id: its generation (an action of an older one is void, cancelled or
+    // re-armed). The ids of SM and SC roles (0..7) here, among the prefetched fields, which a
+    // timer's action reads; a CM's further ids in timer_generation_rest_.
+    static constexpr std::uint32_t hot_timer_ids = 8, timer_ids = 32;
+    std::array<std::uint32_t, hot_timer_ids> timer_generation_{};
+    std::uint32_t& generation(std::uint32_t id) {
+        return id < hot_timer_ids ? timer_generation_[id] : timer_generation_rest_[id - hot_timer_ids];
+    }
     // The pending actions' heap, its first entries inside the device, right after the fields
     // above: an end system's dozen entries and the top of a switch's heap are prefetched with
     // them (a separate buffer was a cache miss or two per action in a large network).
@@ -223,7 +231,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     sc_core::sc_event power_event_;
     sync_params sync_;
     pcf_config pcf_;
-    std::array<std::uint64_t, 32> timer_generation_{};
+    std::array<std::uint32_t, timer_ids - hot_timer_ids> timer_generation_rest_{};
     drift_walk walk_;
     std::unique_ptr<random_stream> walk_rng_;
 };

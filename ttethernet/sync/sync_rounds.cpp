@@ -113,7 +113,7 @@ bool clique_guard(std::string& why, std::uint32_t async_popcount, const char* th
 
 // ---- smc_rounds ----
 
-smc_rounds::smc_rounds(const sync_params& p, sync_context& ctx) : p_(p), ctx_(ctx) {}
+smc_rounds::smc_rounds(const sync_params& p, sync_context& ctx) : p_(p), ctx_(ctx), cycle_(p.int_cycle_duration) {}
 
 ps_t smc_rounds::correct_clock() {
     const bool any = !round_.empty();
@@ -157,7 +157,7 @@ std::optional<smc_event> smc_rounds::on_timer(std::uint32_t id) {
     const std::size_t k = id - first_cycle_timer_id;
     // Re-arm from the armed time, not from "now": a clock correction made by this very
     // event (clock_corr) or since the timer was armed must not shift the cycle grid.
-    at_[k] += p_.int_cycle_duration;
+    at_[k] += cycle_;
     ctx_.set_timer(id, at_[k]);
     return cycle_events[k];
 }

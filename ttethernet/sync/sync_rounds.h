@@ -155,6 +155,9 @@ class smc_rounds {
     async_membership async_;
     bool running_ = false;
     std::array<ps_t, cycle_event_count> at_{};   // local time each cycle timer is armed at
+    // p_.int_cycle_duration, next to at_: the timers re-arm every cycle, and p_ (the device's
+    // parameters) is a cache line elsewhere, cold in a large network.
+    const ps_t cycle_;
 };
 
 } // namespace tte

@@ -152,7 +152,9 @@ class sync_context {
     virtual void state_changed(sync_state from, sync_state to, const char* reason) = 0;
 };
 
-class sync_role {
+// Aligned to cache lines: a role's per-event fields (its state, the cycle timers' instants)
+// then take two lines, not three (an end system's role is cold in a large network).
+class alignas(64) sync_role {
   public:
     virtual ~sync_role() = default;
     virtual void power_on() = 0;
