@@ -88,10 +88,12 @@ const char* to_string(trace_mode m) { return m == trace_mode::off ? "off" : "pca
 // With --repeat, a case whose first run took longer than this is not run again: its run is
 // long enough to average the machine's interference out, and a full bench stays short.
 constexpr double repeat_wall_limit_s = 20;
-// Without --repeat, a case whose first run took less than this runs short_run_repeats times
-// instead: a run of a few tens of milliseconds moves by a good fraction with the machine's
-// interference, and the fastest of three samples is then a poor figure (star.yaml's 10 s,
-// about 25 ms, put its pcap ratio at 1.65 and 2.27 in two full benches an hour apart).
+// Without --repeat, a case with a run (any of its first ones) shorter than this runs
+// short_run_repeats times instead: a run of a few tens of milliseconds moves by a good
+// fraction with the machine's interference, and the fastest of three samples is then a poor
+// figure (star.yaml's 10 s, about 25 ms, put its pcap ratio at 1.65 and 2.27 in two full
+// benches an hour apart; a disturbed first run of 0.124 s, then 0.080 s, left a later bench
+// with three samples and a ratio of 3.79 when the rule looked at the first run only).
 constexpr double short_run_wall_s = 0.1;
 constexpr int short_run_repeats = 10;
 
@@ -134,7 +136,7 @@ struct bench_results {
     long baseline_rss_kib = 0;   // a forked child that does nothing: what every child starts with
     std::vector<run_result> runs;
 
-    // The default number of runs, so a case whose first run is short gets short_run_repeats.
+    // The default number of runs, so a case with a short run gets short_run_repeats.
     bool extends_short_runs() const { return !repeat_given && repeat > 1; }
     double reference_rate() const {
         return reference_cpu_s > 0 ? static_cast<double>(reference_notifications) / reference_cpu_s : 0;
@@ -478,7 +480,7 @@ void print_table(const bench_results& b, std::ostream& out) {
     if (b.repeat > 1)
         out << "Each row: the fastest (CPU) of " << b.repeat << " runs of the case (one when the first run took over "
             << fixed(repeat_wall_limit_s, 0) << " s wall"
-            << (b.extends_short_runs() ? ", " + std::to_string(short_run_repeats) + " when under " +
+            << (b.extends_short_runs() ? ", " + std::to_string(short_run_repeats) + " when one took under " +
                                              fixed(short_run_wall_s, 1) + " s"
                                        : std::string())
             << ");\nthe other machines' load varies the time of a run: every sample is in bench.json.\n";
@@ -680,7 +682,7 @@ int cmd_bench(const std::vector<std::string>& args) {
         ("repeat,r", po::value<int>(),
          ("run the reference and every case N times and report the fastest run (default 3, 1 with --quick; a "
           "case whose first run takes over " + fixed(repeat_wall_limit_s, 0) + " s runs once; without --repeat, one "
-          "whose first run takes under " + fixed(short_run_wall_s, 1) + " s runs " + std::to_string(short_run_repeats) +
+          "with a run under " + fixed(short_run_wall_s, 1) + " s runs " + std::to_string(short_run_repeats) +
           " times)").c_str())
         ("list", "list the cases and exit")
         ("keep-pcap", "keep the captures of the pcap runs under DIR/pcap/ (default: measured, then deleted)");
@@ -695,7 +697,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                      "and right after a short reference run (the machine's speed at that moment; the reference of\n"
                      "the ratios is the fastest of all reference runs).\n"
                      "Each is run --repeat times (default 3; "
-                  << short_run_repeats << " for a case whose first run takes under " << fixed(short_run_wall_s, 1)
+                  << short_run_repeats << " for a case with a run under " << fixed(short_run_wall_s, 1)
                   << " s) and\n"
                      "the fastest run reported: on a shared machine the same run can take twice as long a minute\n"
                      "later. bench.json keeps every run's time.\n"
@@ -852,7 +854,7 @@ int cmd_bench(const std::vector<std::string>& args) {
                 // A failed run is the one reported; otherwise the fastest.
                 if (k == 0 || (best.ok && (!r.ok || r.cpu_s < best.cpu_s))) best = r;
                 if (!r.ok || r.wall_s > repeat_wall_limit_s) break;
-                if (k == 0 && b.extends_short_runs() && r.wall_s < short_run_wall_s) runs = short_run_repeats;
+                if (b.extends_short_runs() && r.ok && r.wall_s < short_run_wall_s) runs = short_run_repeats;
             }
             best.cpu_samples = std::move(cpu_samples);
             best.wall_samples = std::move(wall_samples);
