@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/inside.h"
+
 namespace tte {
 namespace {
 
@@ -16,12 +18,7 @@ struct item {
     std::uint32_t b = 0;
 };
 
-template <typename O, typename T>
-bool inside(const O& o, const T* p) {
-    const auto* base = reinterpret_cast<const char*>(&o);
-    const auto* q = reinterpret_cast<const char*>(p);
-    return q >= base && q + sizeof(T) <= base + sizeof(O);
-}
+using test::inside;
 
 template <typename V>
 void expect_same(const V& v, const std::vector<item>& ref) {

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/inside.h"
+
 namespace tte {
 namespace {
 
@@ -83,13 +85,7 @@ TEST(ring, a_drained_ring_starts_again_at_its_first_slot) {
     EXPECT_EQ(r[1], 6);
 }
 
-// Whether `p` lies inside the object `o` (an inline slot) or elsewhere (heap storage).
-template <typename O, typename T>
-bool inside(const O& o, const T* p) {
-    const auto* b = reinterpret_cast<const char*>(&o);
-    const auto* q = reinterpret_cast<const char*>(p);
-    return q >= b && q + sizeof(T) <= b + sizeof(O);
-}
+using test::inside;
 
 // The same operations as a plain ring, on every inline capacity: order across wrap-around,
 // growth out of the inline slots while wrapped, push_front and erase.
