@@ -177,8 +177,9 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void clock_changed();
     void tell_clock_listeners();
 
-    // Read for every action and frame, after clock_ and observer_ (in a large network each
-    // line of a device is a cache miss at each visit: these take four).
+    // Read for every action and frame, after clock_ and observer_, up to the top of heap_
+    // below: the range the calendar prefetches before serving the device's actions (in a
+    // large network each line of a device is a cache miss at each visit: seven lines).
     std::uint16_t index_;
     bool end_system_;
     bool powered_ = false;
