@@ -35,10 +35,14 @@ class ring {
     static_assert((Inline & (Inline - 1)) == 0, "the inline capacity is a power of two");
 
   public:
-    ring() = default;
+    // (buf_ is set in the body: the inline slots exist only once the members are built.)
+    ring() { use_own_slots(); }
     ring(const ring&) = delete;
     ring& operator=(const ring&) = delete;
-    ring(ring&& o) noexcept { take(o); }
+    ring(ring&& o) noexcept {
+        use_own_slots();
+        take(o);
+    }
     ring& operator=(ring&& o) noexcept {
         if (this != &o) {
             release();
@@ -102,9 +106,13 @@ class ring {
             if (!on_heap()) return;
             local_.spare = buf_;   // (no spare is kept while on the heap: grow() took it)
             spare_mask_ = mask_;
-            buf_ = local_.data();
-            mask_ = Inline - 1;
+            use_own_slots();
         }
+    }
+    // The ring's own storage: its inline slots, or none yet for a plain ring.
+    void use_own_slots() {
+        buf_ = local_.data();
+        mask_ = Inline > 0 ? Inline - 1 : 0;
     }
     void grow() {
         T* bigger;
@@ -121,8 +129,9 @@ class ring {
             mask = static_cast<std::uint32_t>(n - 1);
         }
         for (std::size_t i = 0; i < size_; ++i) bigger[i] = std::move((*this)[i]);
-        for (std::size_t i = 0; !on_heap() && i < capacity(); ++i) buf_[i] = T{};   // inline: empty the slots
         if (on_heap()) delete[] buf_;
+        else
+            for (std::size_t i = 0; i < capacity(); ++i) buf_[i] = T{};   // the inline slots: emptied
         buf_ = bigger;
         mask_ = mask;
         head_ = 0;
@@ -138,8 +147,7 @@ class ring {
     void release() {
         if (on_heap()) delete[] buf_;
         delete[] local_spare();
-        buf_ = Inline > 0 ? local_.data() : nullptr;
-        mask_ = Inline > 0 ? Inline - 1 : 0;
+        use_own_slots();
         head_ = size_ = 0;
         set_spare(nullptr, 0);
     }
@@ -150,8 +158,7 @@ class ring {
             mask_ = o.mask_;
             head_ = o.head_;
             size_ = o.size_;
-            o.buf_ = Inline > 0 ? o.local_.data() : nullptr;
-            o.mask_ = Inline > 0 ? Inline - 1 : 0;
+            o.use_own_slots();
         } else {
             for (std::size_t i = 0; i < o.size_; ++i) buf_[i] = std::move(o[i]);
             for (std::size_t i = 0; i < o.capacity(); ++i) o.buf_[i] = T{};
@@ -162,8 +169,8 @@ class ring {
         o.set_spare(nullptr, 0);
     }
 
-    T* buf_ = Inline > 0 ? local_.data() : nullptr;   // local_.data(), heap storage, or none yet
-    std::uint32_t mask_ = Inline > 0 ? Inline - 1 : 0;
+    T* buf_ = nullptr;   // the inline slots, heap storage, or none yet (a plain ring)
+    std::uint32_t mask_ = 0;
     std::uint32_t head_ = 0;
     std::uint32_t size_ = 0;
     std::uint32_t spare_mask_ = 0;   // in the padding of a plain ring
