@@ -9,6 +9,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "ttethernet/core/frame_codec.h"
 
 namespace tte::traces {
@@ -85,10 +87,9 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
     out_.resize(64 * 1024);
     pending_.reserve(64);
-    // Our own FILE, so that it gets a larger buffer before libpcap writes the file header:
-    // fewer write() calls when every port of a large network is captured.
+    // libpcap writes the file header through our FILE; the records then go from out_ to
+    // the file descriptor (see drain()).
     std::FILE* file = std::fopen(path.c_str(), "wb");
-    if (file) std::setvbuf(file, nullptr, _IOFBF, 64 * 1024);
     dumper_ = file ? pcap_dump_fopen(pcap_, file) : nullptr;
     if (!dumper_) {
         const std::string reason = file ? pcap_geterr(pcap_) : std::strerror(errno);
@@ -97,6 +98,8 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
         pcap_ = nullptr;
         throw std::runtime_error("pcap capture: cannot create " + path + ": " + path + ": " + reason);
     }
+    errno = 0;
+    if (pcap_dump_flush(dumper_) != 0) fail(std::string("writing the file header failed: ") + std::strerror(errno ? errno : EIO));
 }
 
 pcap_capture::~pcap_capture() {
@@ -196,26 +199,43 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
                                      static_cast<std::uint32_t>(ns % 1000000000), caplen, length};
     std::memcpy(dst, header, record_header_bytes);
     const auto n = static_cast<std::uint32_t>(record_header_bytes + caplen);
-    queued q{timestamp, &f, static_cast<std::uint32_t>(out_used_), n, at, is_transmit};
+    const auto offset = static_cast<std::uint32_t>(out_used_);
     out_used_ += n;
+    // The index entry is written field by field where it stays: built aside and copied in,
+    // its 16-byte loads waited for the narrower stores that had just written it (a store-
+    // forwarding stall, a quarter of the record's time in perf).
+    const auto fill = [&](queued& e, std::uint32_t at_offset) {
+        e.timestamp = timestamp;
+        e.source = &f;
+        e.offset = at_offset;
+        e.bytes = n;
+        e.port = at;
+        e.is_transmit = is_transmit;
+    };
     // After every record with the same or an earlier timestamp: ties keep their arrival order.
     // A reception (reported up to one wire time late) moves in front of the few younger
     // records, whose bytes move up to make room. (The index holds the pending records and a
     // written prefix of at most max(63, pending) entries: once warm, it no longer grows.)
     if (records_pending() == 0 || pending_.back().timestamp <= timestamp) {
-        pending_.push_back(q);
+        fill(pending_.emplace_back(), offset);
         return;
     }
     const auto pos = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(head_), pending_.end(), timestamp,
                                       [](ps_t t, const queued& e) { return t < e.timestamp; });
-    q.offset = pos->offset;
+    const std::uint32_t moved_to = pos->offset;
     // (std::rotate moves byte by byte: three block copies instead.)
     std::array<std::uint8_t, most> moved;
     std::memcpy(moved.data(), dst, n);
-    std::memmove(out_.data() + q.offset + n, out_.data() + q.offset, out_used_ - n - q.offset);
-    std::memcpy(out_.data() + q.offset, moved.data(), n);
-    for (auto e = pos; e != pending_.end(); ++e) e->offset += n;
-    pending_.insert(pos, q);
+    std::memmove(out_.data() + moved_to + n, out_.data() + moved_to, out_used_ - n - moved_to);
+    std::memcpy(out_.data() + moved_to, moved.data(), n);
+    // The younger entries move up one place, then their offsets move: vector::emplace, or
+    // the other order, loaded entries (or its temporary) right after narrower stores to them
+    // (the same stall).
+    const auto i = static_cast<std::size_t>(pos - pending_.begin());
+    pending_.emplace_back();
+    std::memmove(&pending_[i + 1], &pending_[i], (pending_.size() - 1 - i) * sizeof(queued));
+    for (std::size_t e = i + 1; e < pending_.size(); ++e) pending_[e].offset += n;
+    fill(pending_[i], moved_to);
 }
 
 void pcap_capture::advance(ps_t event_time) {
@@ -245,11 +265,11 @@ void pcap_capture::write_oldest() {
 }
 
 void pcap_capture::drain() {
-    // The final records to stdio (an fwrite per record cost about 150 instructions, a third
-    // of the record); the pending ones move to the front. Like pcap_dump(), nothing is
-    // written once the stream is in error.
-    std::FILE* f = pcap_dump_file(dumper_);
-    if (final_bytes_ > 0 && !std::ferror(f)) std::fwrite(out_.data(), final_bytes_, 1, f);
+    // The final records straight from out_ to the file (an fwrite per record cost about 150
+    // instructions, a third of the record; one fwrite per buffer still copied every byte into
+    // stdio's buffer first); the pending ones move to the front. Nothing is written once a
+    // write has failed.
+    if (final_bytes_ > 0 && write_errno_ == 0) write_all(out_.data(), final_bytes_);
     std::memmove(out_.data(), out_.data() + final_bytes_, out_used_ - final_bytes_);
     out_used_ -= final_bytes_;
     pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(head_));
@@ -261,10 +281,24 @@ void pcap_capture::drain() {
 
 // --- file ------------------------------------------------------------------------------
 
+void pcap_capture::write_all(const std::uint8_t* bytes, std::size_t n) {
+    // The file header went through stdio and was flushed; from then on stdio's buffer stays
+    // empty, so writing to its descriptor keeps the file in order.
+    const int fd = fileno(pcap_dump_file(dumper_));
+    while (n > 0) {
+        const ssize_t w = ::write(fd, bytes, n);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) {
+            write_errno_ = w < 0 ? errno : EIO;
+            return;
+        }
+        bytes += w;
+        n -= static_cast<std::size_t>(w);
+    }
+}
+
 void pcap_capture::check_file_error(const char* doing) {
-    // pcap_dump() reports nothing; the stdio error flag tells whether a write failed.
-    if (std::ferror(pcap_dump_file(dumper_)))
-        fail(std::string(doing) + " failed: " + std::strerror(errno ? errno : EIO));
+    if (write_errno_ != 0) fail(std::string(doing) + " failed: " + std::strerror(write_errno_));
 }
 
 void pcap_capture::flush() {

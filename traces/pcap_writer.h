@@ -83,6 +83,7 @@ class pcap_capture : public tte::network_observer {
     void write_older_than(ps_t limit);
     void write_oldest();
     void drain();   // out_ to the file; throws on a write error
+    void write_all(const std::uint8_t* bytes, std::size_t n);   // sets write_errno_ on failure
     void check_file_error(const char* doing);
     void release_file();
     [[noreturn]] void fail(const std::string& reason);
@@ -125,6 +126,7 @@ class pcap_capture : public tte::network_observer {
     ps_t last_written_ = 0;            // timestamp of the last record written
     std::uint64_t written_ = 0;
     std::uint64_t aborted_ = 0;
+    int write_errno_ = 0;              // the first failed write's errno; nothing is written after it
 };
 
 } // namespace tte::traces

@@ -1,10 +1,14 @@
 // pcap_capture driven by hand through the observer hooks, read back with read_pcap and tshark.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -370,21 +374,56 @@ TEST(pcap_capture, open_error_names_the_file_and_the_reason) {
 
 TEST(pcap_capture, write_error_names_the_file_and_the_reason) {
     if (!std::ifstream("/dev/full")) GTEST_SKIP() << "no /dev/full";
-    frame_pool pool;
-    auto f = test::be_frame(pool, 1, 1518);
-    pcap_capture cap("/dev/full", names, sw0, std::nullopt, horizon);
+    // The file header is written (and flushed) by the constructor: a device that takes nothing
+    // fails there.
     try {
-        // The error shows as soon as stdio passes a buffer to the device: in a hook or in flush.
-        for (int i = 0; i < 10; ++i) cap.on_transmit({sw0, 0}, *f, i * ps_per_ms, i * ps_per_ms + wire(*f));
-        cap.flush();
+        pcap_capture cap("/dev/full", names, sw0, std::nullopt, horizon);
         FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
     }
-    EXPECT_FALSE(cap.is_open());
-    cap.on_transmit({sw0, 0}, *f, 20 * ps_per_ms, 20 * ps_per_ms + wire(*f));   // ignored after the failure
-    cap.close();
+}
+
+// Restores the process's file size limit and SIGXFSZ's disposition.
+struct file_size_limit {
+    explicit file_size_limit(rlim_t bytes) {
+        getrlimit(RLIMIT_FSIZE, &saved);
+        old_handler = std::signal(SIGXFSZ, SIG_IGN);   // a write past the limit fails with EFBIG instead
+        rlimit r = saved;
+        r.rlim_cur = bytes;
+        setrlimit(RLIMIT_FSIZE, &r);
+    }
+    ~file_size_limit() {
+        setrlimit(RLIMIT_FSIZE, &saved);
+        std::signal(SIGXFSZ, old_handler);
+    }
+    rlimit saved{};
+    void (*old_handler)(int) = nullptr;
+};
+
+TEST(pcap_capture, write_error_during_the_run_names_the_file_and_the_reason_and_closes_it) {
+    const std::string path = test::scratch_dir("pcap_writer_write_error") + "/x.pcap";
+    frame_pool pool;
+    auto f = test::be_frame(pool, 1, 1518);
+    std::optional<pcap_capture> cap;
+    {
+        // Room for the header and a few records, not for the 200 records (about 300 kB): the
+        // buffer of records reaches the file in a hook, or at the latest in flush().
+        file_size_limit limit(20000);
+        cap.emplace(path, names, sw0, std::nullopt, horizon);
+        try {
+            for (int i = 0; i < 200; ++i) cap->on_transmit({sw0, 0}, *f, i * ps_per_ms, i * ps_per_ms + wire(*f));
+            cap->flush();
+            FAIL() << "no exception";
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_FALSE(cap->is_open());
+    cap->on_transmit({sw0, 0}, *f, 300 * ps_per_ms, 300 * ps_per_ms + wire(*f));   // ignored after the failure
+    cap->close();
 }
 
 // --- tshark ------------------------------------------------------------------------------
