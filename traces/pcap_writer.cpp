@@ -78,14 +78,16 @@ void check_indices(const network_names& names, std::uint16_t device, std::option
 } // namespace
 
 pcap_capture::pcap_capture(const std::string& path, const network_names& names, std::uint16_t device,
-                           std::optional<std::uint16_t> port, ps_t reorder_horizon, std::uint32_t snaplen)
+                           std::optional<std::uint16_t> port, ps_t reorder_horizon, std::uint32_t snaplen,
+                           std::size_t buffer_bytes)
     : path_(path), device_(device), port_(port), horizon_(reorder_horizon), snaplen_(snaplen) {
     check_indices(names, device, port);
     if (reorder_horizon < 0) throw std::invalid_argument("pcap capture " + path + ": negative reorder horizon");
     pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, snaplen ? static_cast<int>(snaplen) : 65535,
                                                  PCAP_TSTAMP_PRECISION_NANO);
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
-    out_.resize(64 * 1024);
+    // Zero-filled now, so that its pages are faulted in before the run, not during it.
+    out_.resize(std::max(buffer_bytes, min_buffer_bytes));
     pending_.reserve(64);
     // libpcap writes the file header through our FILE; the records then go from out_ to
     // the file descriptor (see drain()).
@@ -100,6 +102,11 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     }
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("writing the file header failed: ") + std::strerror(errno ? errno : EIO));
+}
+
+std::size_t pcap_capture::buffer_bytes_for(std::size_t captures) {
+    if (captures == 0) return max_buffer_bytes;
+    return std::clamp(total_buffer_bytes / captures, min_buffer_bytes, max_buffer_bytes);
 }
 
 pcap_capture::~pcap_capture() {

@@ -43,9 +43,20 @@ class pcap_capture : public tte::network_observer {
     // device when `port` is empty. Throws std::invalid_argument for an unknown device/port or
     // a negative horizon, std::runtime_error if the file cannot be created.
     // `snaplen` > 0 keeps only the first snaplen bytes of each frame (like tcpdump -s); the
-    // record's original length stays the frame size.
+    // record's original length stays the frame size. `buffer_bytes`: the records collected
+    // per write() (at least 64 KiB; see buffer_bytes_for()).
     pcap_capture(const std::string& path, const network_names& names, std::uint16_t device,
-                 std::optional<std::uint16_t> port, ps_t reorder_horizon, std::uint32_t snaplen = 0);
+                 std::optional<std::uint16_t> port, ps_t reorder_horizon, std::uint32_t snaplen = 0,
+                 std::size_t buffer_bytes = max_buffer_bytes);
+
+    // Buffer sizes. A write() call has a high fixed cost on a virtual machine (star.yaml, four
+    // captures of every port, 10 s: 45 ms with 64 KiB buffers, 41-42 ms with 256 KiB; 1 MiB
+    // no better), but a large network has a thousand captures: buffer_bytes_for(n) shares a
+    // budget of total_buffer_bytes among n captures, within [min_buffer_bytes, max_buffer_bytes].
+    static constexpr std::size_t min_buffer_bytes = 64 * 1024;
+    static constexpr std::size_t max_buffer_bytes = 256 * 1024;
+    static constexpr std::size_t total_buffer_bytes = 64 * 1024 * 1024;
+    static std::size_t buffer_bytes_for(std::size_t captures);
     ~pcap_capture() override;   // close(); errors are lost here, call close() to see them
     pcap_capture(const pcap_capture&) = delete;
     pcap_capture& operator=(const pcap_capture&) = delete;

@@ -67,7 +67,8 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
             pcaps_.push_back(std::make_unique<traces::pcap_capture>(options_.out_dir + "/" + point + ".pcap",
                                                                     top_->names(), static_cast<std::uint16_t>(d),
                                                                     port, top_->longest_frame_time(),
-                                                                    s.traces.snaplen));
+                                                                    s.traces.snaplen,
+                                                                    traces::pcap_capture::buffer_bytes_for(s.traces.pcap.size())));
             top_->attach(pcaps_.back().get(), static_cast<std::uint16_t>(d));
         }
         if (top_->nodes().size() > 0 && s.traces.tasks && options_.reports) {

@@ -629,5 +629,19 @@ TEST(pcap_capture, snaplen_keeps_the_first_bytes_and_the_original_length) {
     EXPECT_EQ(got[1].bytes, bytes_of(*small));   // shorter than the snap length: whole
 }
 
+TEST(pcap_capture, buffers_share_a_budget_within_bounds) {
+    // A few captures get the largest buffer, a thousand the smallest, in between a share of
+    // the budget.
+    EXPECT_EQ(pcap_capture::buffer_bytes_for(0), pcap_capture::max_buffer_bytes);
+    EXPECT_EQ(pcap_capture::buffer_bytes_for(4), 256u * 1024);
+    EXPECT_EQ(pcap_capture::buffer_bytes_for(256), 256u * 1024);
+    EXPECT_EQ(pcap_capture::buffer_bytes_for(512), 128u * 1024);
+    EXPECT_EQ(pcap_capture::buffer_bytes_for(1089), 64u * 1024);
+    // A buffer smaller than the minimum is not made.
+    const std::string path = test::scratch_dir("pcap_writer_small_buffer") + "/x.pcap";
+    pcap_capture cap(path, names, sw0, std::nullopt, horizon, 0, 1024);
+    EXPECT_GE(cap.buffer_bytes(), pcap_capture::min_buffer_bytes);
+}
+
 } // namespace
 } // namespace tte
