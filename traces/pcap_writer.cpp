@@ -88,7 +88,7 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
     // Zero-filled now, so that its pages are faulted in before the run, not during it.
     out_.resize(std::max(buffer_bytes, min_buffer_bytes));
-    pending_.reserve(64);
+    buffered_.reserve(64);
     // libpcap writes the file header through our FILE; the records then go from out_ to
     // the file descriptor (see drain()).
     std::FILE* file = std::fopen(path.c_str(), "wb");
@@ -133,20 +133,21 @@ void pcap_capture::on_transmit(port_id at, const frame& f, ps_t first_bit, ps_t 
 void pcap_capture::on_abort(port_id at, const frame& f, ps_t first_bit, ps_t when) {
     if (!is_open()) return;
     if (captures(at)) {
-        const auto first = pending_.begin() + static_cast<std::ptrdiff_t>(head_);
-        const auto match = std::find_if(first, pending_.end(), [&](const queued& q) {
+        // The record is still pending: it cannot become final before `when - horizon`, and
+        // an abort happens before the frame's last bit, i.e. within one wire time of
+        // first_bit. It is among the last few (searched from the end).
+        const auto match = std::find_if(buffered_.rbegin(), buffered_.rend(), [&](const queued& q) {
             return q.timestamp == first_bit && q.is_transmit && q.source == &f && q.port.device == at.device &&
                    q.port.port == at.port;
         });
-        // The record is still pending: it cannot be written before `when - horizon`, and an
-        // abort happens before the frame's last bit, i.e. within one wire time of first_bit.
-        if (match != pending_.end()) {
+        if (match != buffered_.rend()) {
             // Its bytes leave the buffer; the younger records move down over them.
-            const std::size_t from = match->offset, n = match->bytes;
+            const auto i = static_cast<std::size_t>(buffered_.rend() - match) - 1;
+            const std::size_t from = buffered_[i].offset, n = buffered_[i].bytes;
             std::memmove(out_.data() + from, out_.data() + from + n, out_used_ - from - n);
             out_used_ -= n;
-            for (auto q = match + 1; q != pending_.end(); ++q) q->offset -= static_cast<std::uint32_t>(n);
-            pending_.erase(match);
+            for (std::size_t e = i + 1; e < buffered_.size(); ++e) buffered_[e].offset -= static_cast<std::uint32_t>(n);
+            buffered_.erase(buffered_.begin() + static_cast<std::ptrdiff_t>(i));
             ++aborted_;
         }
     }
@@ -179,17 +180,17 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     if (f.size > max_frame_bytes)
         throw std::length_error("pcap capture " + path_ + ": frame of " + std::to_string(f.size) +
                                 " bytes exceeds " + std::to_string(max_frame_bytes));
-    if (written_ > 0 && timestamp < last_written_)
+    if (timestamp < now_ - horizon_)
         throw std::logic_error("pcap capture " + path_ + ": record at " + std::to_string(timestamp) +
-                               " ps is older than one already written at " + std::to_string(last_written_) +
-                               " ps; the reorder horizon of " + std::to_string(horizon_) +
-                               " ps is shorter than a frame's wire time");
+                               " ps is older than the latest hook's time (" + std::to_string(now_) +
+                               " ps) minus the reorder horizon of " + std::to_string(horizon_) +
+                               " ps: the horizon is shorter than a frame's wire time");
     // Room at the end for a whole frame (the encoder may write up to max_frame_bytes even
     // for a snapped record): give the final records to the file, or else (records pending
     // over most of the buffer, a very long horizon) grow it.
     constexpr std::size_t most = record_header_bytes + max_frame_bytes;
     if (out_used_ + most > out_.size()) {
-        drain();
+        drain(final_records());
         if (out_used_ + most > out_.size()) out_.resize(2 * out_.size() + most);
     }
     // The record goes to the end of the buffer: its pcap header (what pcap_dump() writes;
@@ -221,15 +222,15 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     };
     // After every record with the same or an earlier timestamp: ties keep their arrival order.
     // A reception (reported up to one wire time late) moves in front of the few younger
-    // records, whose bytes move up to make room. (The index holds the pending records and a
-    // written prefix of at most max(63, pending) entries: once warm, it no longer grows.)
-    if (records_pending() == 0 || pending_.back().timestamp <= timestamp) {
-        fill(pending_.emplace_back(), offset);
+    // records, whose bytes move up to make room; it never passes a final record (those are
+    // older than any record allowed in, checked above).
+    if (buffered_.empty() || buffered_.back().timestamp <= timestamp) {
+        fill(buffered_.emplace_back(), offset);
         return;
     }
-    const auto pos = std::upper_bound(pending_.begin() + static_cast<std::ptrdiff_t>(head_), pending_.end(), timestamp,
-                                      [](ps_t t, const queued& e) { return t < e.timestamp; });
-    const std::uint32_t moved_to = pos->offset;
+    std::size_t i = buffered_.size() - 1;
+    while (i > 0 && buffered_[i - 1].timestamp > timestamp) --i;
+    const std::uint32_t moved_to = buffered_[i].offset;
     // (std::rotate moves byte by byte: three block copies instead.)
     std::array<std::uint8_t, most> moved;
     std::memcpy(moved.data(), dst, n);
@@ -238,55 +239,33 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     // The younger entries move up one place, then their offsets move: vector::emplace, or
     // the other order, loaded entries (or its temporary) right after narrower stores to them
     // (the same stall).
-    const auto i = static_cast<std::size_t>(pos - pending_.begin());
-    pending_.emplace_back();
-    std::memmove(&pending_[i + 1], &pending_[i], (pending_.size() - 1 - i) * sizeof(queued));
-    for (std::size_t e = i + 1; e < pending_.size(); ++e) pending_[e].offset += n;
-    fill(pending_[i], moved_to);
+    buffered_.emplace_back();
+    std::memmove(&buffered_[i + 1], &buffered_[i], (buffered_.size() - 1 - i) * sizeof(queued));
+    for (std::size_t e = i + 1; e < buffered_.size(); ++e) buffered_[e].offset += n;
+    fill(buffered_[i], moved_to);
 }
 
-void pcap_capture::advance(ps_t event_time) {
-    now_ = std::max(now_, event_time);
-    write_older_than(now_ - horizon_);
+std::size_t pcap_capture::final_records() const {
+    const ps_t limit = now_ - horizon_;
+    const auto first_pending = std::lower_bound(buffered_.begin(), buffered_.end(), limit,
+                                                [](const queued& e, ps_t t) { return e.timestamp < t; });
+    return static_cast<std::size_t>(first_pending - buffered_.begin());
 }
 
-void pcap_capture::write_older_than(ps_t limit) {
-    while (records_pending() > 0 && pending_[head_].timestamp < limit) write_oldest();
-}
-
-void pcap_capture::write_oldest() {
-    // Final: no record to come is older. Its bytes are in place already, after the final ones.
-    const queued& q = pending_[head_++];
-    final_bytes_ = q.offset + q.bytes;
-    last_written_ = q.timestamp;
-    ++written_;
-    // Drop the written prefix of the index when it is empty or outweighs the rest (amortised
-    // O(1); the offsets are into out_, so they stay).
-    if (head_ == pending_.size()) {
-        pending_.clear();
-        head_ = 0;
-    } else if (head_ >= 64 && 2 * head_ >= pending_.size()) {
-        pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(head_));
-        head_ = 0;
-    }
-}
-
-void pcap_capture::drain() {
-    // The final records straight from out_ to the file (an fwrite per record cost about 150
+void pcap_capture::drain(std::size_t records) {
+    // The first records straight from out_ to the file (an fwrite per record cost about 150
     // instructions, a third of the record; one fwrite per buffer still copied every byte into
-    // stdio's buffer first); the pending ones move to the front. Nothing is written once a
-    // write has failed.
-    if (final_bytes_ > 0 && write_errno_ == 0) write_all(out_.data(), final_bytes_);
-    std::memmove(out_.data(), out_.data() + final_bytes_, out_used_ - final_bytes_);
-    out_used_ -= final_bytes_;
-    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(head_));
-    head_ = 0;
-    for (queued& q : pending_) q.offset -= static_cast<std::uint32_t>(final_bytes_);
-    final_bytes_ = 0;
+    // stdio's buffer first); the others move to the front. Nothing is written once a write
+    // has failed.
+    const std::size_t bytes = records == buffered_.size() ? out_used_ : buffered_[records].offset;
+    if (bytes > 0 && write_errno_ == 0) write_all(out_.data(), bytes);
+    written_ += records;
+    std::memmove(out_.data(), out_.data() + bytes, out_used_ - bytes);
+    out_used_ -= bytes;
+    buffered_.erase(buffered_.begin(), buffered_.begin() + static_cast<std::ptrdiff_t>(records));
+    for (queued& q : buffered_) q.offset -= static_cast<std::uint32_t>(bytes);
     check_file_error("writing");
 }
-
-// --- file ------------------------------------------------------------------------------
 
 void pcap_capture::write_all(const std::uint8_t* bytes, std::size_t n) {
     // The file header went through stdio and was flushed; from then on stdio's buffer stays
@@ -310,8 +289,7 @@ void pcap_capture::check_file_error(const char* doing) {
 
 void pcap_capture::flush() {
     if (!is_open()) return;
-    while (records_pending() > 0) write_oldest();
-    drain();
+    drain(buffered_.size());
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("flush failed: ") + std::strerror(errno ? errno : EIO));
 }
@@ -328,10 +306,8 @@ void pcap_capture::release_file() {
     dumper_ = nullptr;
     pcap_ = nullptr;
     // Anything still pending can no longer be written.
-    pending_.clear();
-    head_ = 0;
+    buffered_.clear();
     out_used_ = 0;
-    final_bytes_ = 0;
 }
 
 void pcap_capture::fail(const std::string& reason) {

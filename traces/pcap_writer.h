@@ -23,6 +23,7 @@
 //
 // Errors opening or writing the file throw std::runtime_error naming the file and the
 // reason. Hooks after close() are ignored.
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -80,20 +81,21 @@ class pcap_capture : public tte::network_observer {
 
     const std::string& path() const { return path_; }
     bool is_open() const { return dumper_ != nullptr; }
-    std::uint64_t records_written() const { return written_; }
-    std::size_t records_pending() const { return pending_.size() - head_; }
+    // Records final (older than the latest hook's time minus the horizon: no record to come
+    // can go before them), in the file or still in the buffer; and the others.
+    std::uint64_t records_written() const { return written_ + final_records(); }
+    std::size_t records_pending() const { return buffered_.size() - final_records(); }
     std::uint64_t transmissions_aborted() const { return aborted_; }
     // Bytes held for records (the output buffer and the reorder index): stops growing once
     // the capture is warm.
-    std::size_t buffer_bytes() const { return out_.capacity() + pending_.capacity() * sizeof(queued); }
+    std::size_t buffer_bytes() const { return out_.capacity() + buffered_.capacity() * sizeof(queued); }
 
   private:
     bool captures(port_id at) const;
     void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt = false);
-    void advance(ps_t event_time);
-    void write_older_than(ps_t limit);
-    void write_oldest();
-    void drain();   // out_ to the file; throws on a write error
+    void advance(ps_t event_time) { now_ = std::max(now_, event_time); }
+    std::size_t final_records() const;   // the first so many of buffered_
+    void drain(std::size_t records);     // the first `records` to the file; throws on a write error
     void write_all(const std::uint8_t* bytes, std::size_t n);   // sets write_errno_ on failure
     void check_file_error(const char* doing);
     void release_file();
@@ -109,16 +111,16 @@ class pcap_capture : public tte::network_observer {
     ::pcap_dumper* dumper_ = nullptr;  // pcap_dumper_t
 
     // Reorder buffer. Each record is encoded once, with its pcap header, straight into out_,
-    // which holds the records in file order: [0, final_bytes_) final (written: older than any
-    // record still to come), then the pending ones, sorted on (timestamp, arrival order) and
-    // indexed from head_ on in pending_. Most records arrive in order (a transmission is
-    // reported at its first bit) and go to the end with one comparison; a reception, up to
-    // one wire time late, moves in front of the few records younger than it (their bytes
-    // move up). A record becomes final once older than (latest hook time - horizon), and the
-    // final bytes go to stdio a buffer at a time. Nothing is allocated per frame once warm,
-    // and a record that arrives in order is not copied between encoding and stdio: with
-    // every port of a large network captured, a record kept elsewhere was out of the cache
-    // by the time it was written.
+    // which holds the records in file order, sorted on (timestamp, arrival order), each
+    // indexed in buffered_. Most records arrive in order (a transmission is reported at its
+    // first bit) and go to the end with one comparison; a reception, up to one wire time
+    // late, moves in front of the few records younger than it (their bytes move up). A record
+    // is final once older than (latest hook time - horizon): nothing to come can go before
+    // it. When the buffer is full its final records go to the file, the others move to its
+    // start: which ones are final is looked up then, not at every hook. Nothing is allocated
+    // per frame once warm, and a record that arrives in order is not copied between encoding
+    // and write(): with every port of a large network captured, a record kept elsewhere was
+    // out of the cache by the time it was written.
     struct queued {
         ps_t timestamp;
         const frame* source;     // the frame object reported, to match on_abort
@@ -127,15 +129,12 @@ class pcap_capture : public tte::network_observer {
         port_id port;
         bool is_transmit;
     };
-    std::vector<queued> pending_;   // before head_: written records not yet dropped from the index
-    std::size_t head_ = 0;
+    std::vector<queued> buffered_;
     std::vector<std::uint8_t> out_;
     std::size_t out_used_ = 0;
-    std::size_t final_bytes_ = 0;
 
     ps_t now_ = 0;                     // latest hook time seen
-    ps_t last_written_ = 0;            // timestamp of the last record written
-    std::uint64_t written_ = 0;
+    std::uint64_t written_ = 0;        // records in the file
     std::uint64_t aborted_ = 0;
     int write_errno_ = 0;              // the first failed write's errno; nothing is written after it
 };
