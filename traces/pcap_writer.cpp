@@ -22,49 +22,47 @@ constexpr std::size_t record_header_bytes = 16;
 
 namespace {
 
-// With whole frames captured, the FCS (a CRC over up to 1514 bytes) was most of a record's
-// cost, and every capture along a frame's path computed it again for the same bytes. This
-// remembers the FCS of recently encoded frames, one slot per frame object (by address), and
-// reuses it only when the slot's bytes equal the new record's byte for byte: a memcmp is an
-// order of magnitude cheaper than the CRC, and the comparison makes the cache always right
-// whatever changed in the frame (a PCF's transparent clock, a pooled frame reused). One cache
-// for every capture of the process: the simulation runs on one thread.
-class fcs_cache {
+// A frame is captured at every port it crosses, twice per link in an all-ports capture (sent
+// and received) and four times through a switch, and encoding it (the FCS of a whole frame
+// most of all) was a large part of a record's cost. This remembers the encoding of recently
+// captured frames, one slot per frame object (by address), and reuses it only when the
+// frame's wire fields are those it was encoded from (same_wire_bytes: whatever changed in
+// the frame meanwhile, a PCF's transparent clock, a pooled frame reused, shows) and the limit
+// is the same. One cache for every capture of the process: the simulation runs on one thread.
+class encoding_cache {
   public:
-    std::uint32_t fcs_of(const frame& f, const std::uint8_t* bytes, std::size_t n) {
+    // encode_frame_prefix(f, out, limit): the same bytes, the same result.
+    std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit) {
         slot& s = slots_[(reinterpret_cast<std::uintptr_t>(&f) / alignof(frame)) % slots_.size()];
-        if (s.length == n && std::memcmp(s.bytes.data(), bytes, n) == 0) return s.fcs;
-        s.fcs = crc32_ieee(bytes, n);
-        s.length = static_cast<std::uint32_t>(n);
-        std::memcpy(s.bytes.data(), bytes, n);
-        return s.fcs;
+        if (s.valid && s.limit == limit && same_wire_bytes(s.fields, f)) {
+            std::memcpy(out, s.bytes.data(), s.written);
+            return s.length;
+        }
+        s.length = encode_frame_prefix(f, out, limit);
+        // encode_frame_prefix writes the whole frame, or at least 64 bytes and the limit.
+        s.written = std::min<std::size_t>(s.length, std::max<std::size_t>(limit, min_frame_bytes));
+        std::memcpy(s.bytes.data(), out, s.written);
+        s.fields.assign_fields(f);
+        s.limit = limit;
+        s.valid = true;
+        return s.length;
     }
 
   private:
     struct slot {
-        std::uint32_t length = 0;
-        std::uint32_t fcs = 0;
-        std::array<std::uint8_t, max_frame_bytes - fcs_bytes> bytes{};
+        frame fields;
+        std::size_t limit = 0;
+        std::size_t length = 0;    // the frame's length, encode_frame_prefix's result
+        std::size_t written = 0;   // bytes of it in `bytes`
+        bool valid = false;
+        std::array<std::uint8_t, max_frame_bytes> bytes{};
     };
     std::array<slot, 64> slots_{};
 };
 
-fcs_cache& shared_fcs_cache() {
-    static fcs_cache cache;
+encoding_cache& shared_encoding_cache() {
+    static encoding_cache cache;
     return cache;
-}
-
-// The frame's bytes as encode_frame_prefix(f, out, limit) writes them, with the FCS of a whole
-// frame taken from the cache.
-std::size_t encode_for_capture(const frame& f, std::uint8_t* out, std::size_t limit) {
-    const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
-    // Whole frames: everything but the FCS, then the FCS, least significant byte first as on
-    // the wire. Snapped records (the FCS is cut off) keep the plain path.
-    if (limit < n) return encode_frame_prefix(f, out, limit);
-    encode_frame_without_fcs(f, out);
-    const std::uint32_t fcs = shared_fcs_cache().fcs_of(f, out, n - fcs_bytes);
-    for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
-    return n;
 }
 
 void check_indices(const network_names& names, std::uint16_t device, std::optional<std::uint16_t> port) {
@@ -198,7 +196,7 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     // truncated), then the captured bytes.
     std::uint8_t* const dst = out_.data() + out_used_;
     const auto length = static_cast<std::uint32_t>(
-        encode_for_capture(f, dst + record_header_bytes, snaplen_ ? snaplen_ : max_frame_bytes));
+        shared_encoding_cache().encode(f, dst + record_header_bytes, snaplen_ ? snaplen_ : max_frame_bytes));
     const std::uint32_t caplen = snaplen_ && length > snaplen_ ? snaplen_ : length;
     if (corrupt && length == f.size)
         for (std::uint32_t i = length - fcs_bytes; i < caplen; ++i) dst[record_header_bytes + i] ^= 0xff;

@@ -225,21 +225,75 @@ TEST(frame_codec, prefix_encoding_equals_the_start_of_the_full_frame) {
     }
 }
 
-// Minimum-size frames (padded), a PCF and a full-size frame: every byte as encode_frame
-// writes it but the FCS, which stays zero.
-TEST(frame_codec, encoding_without_fcs_is_the_frame_with_a_zero_fcs) {
+// same_wire_bytes compares exactly what goes on the wire: a change to any field the encoder
+// writes makes the frames differ (and their bytes), a change to simulation metadata or to
+// data beyond data_len does neither. (A capture reuses a frame's encoding when it holds: a
+// field it missed would leave stale bytes in the trace.)
+TEST(frame_codec, same_wire_bytes_is_exactly_equal_bytes_on_the_wire) {
     frame_pool pool;
-    for (std::uint16_t size : {std::uint16_t{40}, std::uint16_t{64}, std::uint16_t{67}, std::uint16_t{1518}}) {
-        auto f = test::be_frame(pool, 3, size, 5);
-        f->data_len = 20;
-        for (std::uint8_t i = 0; i < 20; ++i) f->data[i] = static_cast<std::uint8_t>(0x10 + i);
-        std::vector<std::uint8_t> full(max_frame_bytes), bare(max_frame_bytes, 0xee);
-        const std::size_t n = encode_frame(*f, full.data());
-        ASSERT_EQ(encode_frame_without_fcs(*f, bare.data()), n) << size;
-        EXPECT_TRUE(std::equal(full.begin(), full.begin() + static_cast<long>(n - 4), bare.begin())) << size;
-        for (std::size_t i = n - 4; i < n; ++i) EXPECT_EQ(bare[i], 0) << size << " byte " << i;
-        EXPECT_NE(crc32_ieee(full.data(), n - 4), 0u);
-    }
+    auto base = test::critical_frame(pool, traffic_class::rc, 0x1234, 300, 7);
+    base->data_len = 20;
+    for (std::uint8_t i = 0; i < 20; ++i) base->data[i] = static_cast<std::uint8_t>(0x40 + i);
+    base->created = 123'456'789;
+    pcf_fields pf;
+    pf.integration_cycle = 5;
+    pf.membership_new = 0x0f;
+    pf.sync_priority = 2;
+    pf.sync_domain = 3;
+    pf.type = 0x2;
+    pf.transparent_clock = 0x1234'5678;
+    auto pcf = test::pcf_frame(pool, 0x0a, pf);
+
+    struct change {
+        const char* what;
+        bool on_wire;
+        void (*apply)(frame&);
+    };
+    const change frame_changes[] = {
+        {"ethertype", true, [](frame& f) { f.ethertype ^= 1; }},
+        {"size", true, [](frame& f) { f.size += 1; }},
+        {"dst", true, [](frame& f) { f.dst.bytes[5] ^= 1; }},
+        {"src", true, [](frame& f) { f.src.bytes[0] ^= 0x10; }},
+        {"class", true, [](frame& f) { f.cls = traffic_class::tt; }},
+        {"vl", true, [](frame& f) { f.vl ^= 1; }},
+        {"seq", true, [](frame& f) { f.seq += 1; }},
+        {"created", true, [](frame& f) { f.created += 1; }},
+        {"data_len", true, [](frame& f) { f.data_len -= 1; }},
+        {"first data byte", true, [](frame& f) { f.data[0] ^= 1; }},
+        {"last data byte", true, [](frame& f) { f.data[19] ^= 1; }},
+        {"data beyond data_len", false, [](frame& f) { f.data[20] ^= 1; }},
+        {"source_device", false, [](frame& f) { f.source_device += 1; }},
+        {"fault", false, [](frame& f) { f.fault = 3; }},
+        {"source_tx", false, [](frame& f) { f.source_tx += 1000; }},
+        {"residence_start", false, [](frame& f) { f.residence_start += 1000; }},
+        {"pcf fields", false, [](frame& f) { f.pcf.transparent_clock += 1; }},
+    };
+    const change pcf_changes[] = {
+        {"integration_cycle", true, [](frame& f) { f.pcf.integration_cycle += 1; }},
+        {"membership_new", true, [](frame& f) { f.pcf.membership_new ^= 0x100; }},
+        {"sync_priority", true, [](frame& f) { f.pcf.sync_priority += 1; }},
+        {"sync_domain", true, [](frame& f) { f.pcf.sync_domain += 1; }},
+        {"type", true, [](frame& f) { f.pcf.type = 0x4; }},
+        {"type's high bits (not encoded)", false, [](frame& f) { f.pcf.type |= 0x20; }},
+        {"transparent_clock", true, [](frame& f) { f.pcf.transparent_clock += 1; }},
+        {"dst", true, [](frame& f) { f.dst.bytes[2] ^= 1; }},
+        {"vl", false, [](frame& f) { f.vl ^= 1; }},
+        {"seq", false, [](frame& f) { f.seq += 1; }},
+        {"created", false, [](frame& f) { f.created += 1; }},
+        {"data", false, [](frame& f) { f.data[0] ^= 1; }},
+        {"residence_start", false, [](frame& f) { f.residence_start += 1000; }},
+    };
+    const auto check = [&](const frame& original, const change& c) {
+        frame changed;
+        changed.assign_fields(original);
+        EXPECT_TRUE(same_wire_bytes(original, changed)) << c.what << ": a copy";
+        c.apply(changed);
+        EXPECT_EQ(same_wire_bytes(original, changed), !c.on_wire) << c.what;
+        EXPECT_EQ(same_wire_bytes(changed, original), !c.on_wire) << c.what;
+        EXPECT_EQ(encode(original) == encode(changed), !c.on_wire) << c.what;
+    };
+    for (const change& c : frame_changes) check(*base, c);
+    for (const change& c : pcf_changes) check(*pcf, c);
 }
 
 } // namespace

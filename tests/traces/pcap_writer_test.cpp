@@ -643,5 +643,38 @@ TEST(pcap_capture, buffers_share_a_budget_within_bounds) {
     EXPECT_GE(cap.buffer_bytes(), pcap_capture::min_buffer_bytes);
 }
 
+// Captures share a cache of encoded frames (one slot per frame object): a frame changed in
+// place (a PCF's transparent clock, a pooled frame reused) shows its new bytes, and captures
+// with different snap lengths each get their own prefix.
+TEST(pcap_capture, a_frame_changed_in_place_is_encoded_again) {
+    frame_pool pool;
+    const std::string dir = test::scratch_dir("pcap_writer_changed_frame");
+    auto f = test::critical_frame(pool, traffic_class::rc, 0x200, 300, 1);
+    const ps_t us = ps_per_us;
+    std::vector<expected_record> whole, snapped;
+    {
+        pcap_capture full(dir + "/full.pcap", names, sw0, std::nullopt, horizon);
+        pcap_capture snap(dir + "/snap.pcap", names, sw0, std::nullopt, horizon, 100);
+        for (int i = 0; i < 4; ++i) {
+            const ps_t t = (1 + 10 * i) * us;
+            snap.on_transmit({sw0, 0}, *f, t, t + wire(*f));   // the first 100 bytes in the cache
+            full.on_transmit({sw0, 0}, *f, t, t + wire(*f));   // needs all of them
+            full.on_receive({sw0, 1}, *f, t, t + wire(*f));    // the same bytes again: from the cache
+            const auto bytes = bytes_of(*f);
+            whole.push_back({t, bytes});
+            whole.push_back({t, bytes});
+            snapped.push_back({t, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 100)});
+            // Changed in place between captures: the sequence number, then the data, the size.
+            if (i == 0) f->seq += 1;
+            if (i == 1) f->data[0] ^= 0x5a, f->data_len = 8;
+            if (i == 2) f->size = 400, f->ethertype = test::length_field(400);
+        }
+    }
+    expect_file(dir + "/full.pcap", whole);
+    const auto got = read_pcap(dir + "/snap.pcap");
+    ASSERT_EQ(got.size(), snapped.size());
+    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].bytes, snapped[i].bytes) << i;
+}
+
 } // namespace
 } // namespace tte

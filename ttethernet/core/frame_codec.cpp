@@ -68,7 +68,7 @@ std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) {
 std::size_t encode_frame(const frame& f, std::uint8_t* out) { return encode_frame_prefix(f, out, max_frame_bytes); }
 
 namespace {
-std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit, bool with_fcs) {
+std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit) {
     const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
     // Headers and payload header always fit in the 64-byte minimum; beyond that, write
     // (and zero) only what the caller keeps — all of it once the FCS is wanted.
@@ -96,7 +96,7 @@ std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit, bool wi
         const std::size_t room = keep - eth_header_bytes - ttesim_header_bytes - (keep == n ? fcs_bytes : 0);
         std::memcpy(p + ttesim_header_bytes, f.data.data(), std::min<std::size_t>(f.data_len, room));
     }
-    if (keep == n && with_fcs) {
+    if (keep == n) {
         const std::uint32_t fcs = crc32_ieee(out, n - fcs_bytes);
         // The FCS goes out least significant byte first.
         for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
@@ -106,12 +106,9 @@ std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit, bool wi
 } // namespace
 
 std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit) {
-    return encode(f, out, limit, true);
+    return encode(f, out, limit);
 }
 
-std::size_t encode_frame_without_fcs(const frame& f, std::uint8_t* out) {
-    return encode(f, out, max_frame_bytes, false);
-}
 
 std::optional<decoded_frame> decode_frame(const std::uint8_t* b, std::size_t n) {
     if (n < eth_header_bytes + fcs_bytes) return std::nullopt;

@@ -6,8 +6,10 @@
 //  - TT/RC/BE: the 18-byte ttesim header — "TS", version 1, class, vl/flow (u16), seq (u32),
 //    created (u64, ps) — then application data, then zero padding.
 // All multi-byte fields big-endian. The last 4 bytes are the IEEE 802.3 CRC-32.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 
 #include "ttethernet/core/frame.h"
@@ -24,9 +26,25 @@ std::size_t encode_frame(const frame& f, std::uint8_t* out);
 // padding beyond the limit is not filled, and the FCS is computed only when the limit reaches
 // into it. Returns the frame's full length; out needs max_frame_bytes of capacity.
 std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit);
-// The whole frame as encode_frame writes it, but with the four FCS bytes left zero (for a
-// caller that has the FCS already, e.g. a capture's cache).
-std::size_t encode_frame_without_fcs(const frame& f, std::uint8_t* out);
+// True when a and b have the same bytes on the wire: it compares what the encoder reads
+// (addresses, EtherType, size, class; a PCF's body fields; else VL, sequence, creation time
+// and the application data), nothing else. (encode_frame(a) == encode_frame(b) follows;
+// the converse too, unless application data longer than the frame holds differs beyond it.)
+// A capture's cache of encoded frames relies on it.
+inline bool same_wire_bytes(const frame& a, const frame& b) {
+    // The fields encode() reads, in the same cases; each group compared without a branch
+    // per field (a capture calls this for most records).
+    if (((a.ethertype ^ b.ethertype) | (a.size ^ b.size) | int(a.cls != b.cls)) != 0 || a.dst != b.dst || a.src != b.src)
+        return false;
+    if (a.cls == traffic_class::pcf)
+        return ((a.pcf.integration_cycle ^ b.pcf.integration_cycle) | (a.pcf.membership_new ^ b.pcf.membership_new) |
+                std::uint32_t(a.pcf.sync_priority ^ b.pcf.sync_priority) | std::uint32_t(a.pcf.sync_domain ^ b.pcf.sync_domain) |
+                std::uint32_t((a.pcf.type ^ b.pcf.type) & 0x0f)) == 0 &&
+               a.pcf.transparent_clock == b.pcf.transparent_clock;
+    return ((a.vl ^ b.vl) | (a.seq ^ b.seq) | std::uint32_t(a.data_len ^ b.data_len)) == 0 && a.created == b.created &&
+           (a.data_len == 0 ||
+            std::memcmp(a.data.data(), b.data.data(), std::min<std::size_t>(a.data_len, a.data.size())) == 0);
+}
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n);
 

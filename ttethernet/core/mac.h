@@ -3,6 +3,7 @@
 // (as6802.md §1.1): bytes 0..3 = CT marker, bytes 4..5 = CT-ID, big-endian.
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,8 +40,17 @@ struct mac_address {
     std::string to_string() const;
     static std::optional<mac_address> parse(std::string_view text);
 
-    // Big-endian packing keeps the byte-wise order; no memcmp call for six bytes.
-    friend bool operator==(const mac_address& a, const mac_address& b) { return a.to_u64() == b.to_u64(); }
+    // Two loads a side (four bytes and two; no memcmp call, no byte-wise packing); the
+    // ordering below packs big-endian to keep the byte-wise order.
+    friend bool operator==(const mac_address& a, const mac_address& b) {
+        std::uint32_t a4, b4;
+        std::uint16_t a2, b2;
+        std::memcpy(&a4, a.bytes.data(), 4);
+        std::memcpy(&b4, b.bytes.data(), 4);
+        std::memcpy(&a2, a.bytes.data() + 4, 2);
+        std::memcpy(&b2, b.bytes.data() + 4, 2);
+        return ((a4 ^ b4) | std::uint32_t(a2 ^ b2)) == 0;
+    }
     friend bool operator!=(const mac_address& a, const mac_address& b) { return !(a == b); }
     friend bool operator<(const mac_address& a, const mac_address& b) { return a.to_u64() < b.to_u64(); }
 };
