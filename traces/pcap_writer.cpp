@@ -188,7 +188,7 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     // over most of the buffer, a very long horizon) grow it.
     constexpr std::size_t most = record_header_bytes + max_frame_bytes;
     if (out_used_ + most > out_.size()) {
-        drain(final_records());
+        drain(false);
         if (out_used_ + most > out_.size()) out_.resize(2 * out_.size() + most);
     }
     // The record goes to the end of the buffer: its pcap header (what pcap_dump() writes;
@@ -224,6 +224,10 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     // older than any record allowed in, checked above).
     if (buffered_.empty() || buffered_.back().timestamp <= timestamp) {
         fill(buffered_.emplace_back(), offset);
+        // The index keeps the pending records and at most a few dozen final ones: it is
+        // touched at every record, and with a thousand captures an index of every buffered
+        // record (a few hundred lines each) left the caches between two records.
+        if (buffered_.size() >= index_batch) finalize(final_records());
         return;
     }
     std::size_t i = buffered_.size() - 1;
@@ -250,17 +254,26 @@ std::size_t pcap_capture::final_records() const {
     return static_cast<std::size_t>(first_pending - buffered_.begin());
 }
 
-void pcap_capture::drain(std::size_t records) {
-    // The first records straight from out_ to the file (an fwrite per record cost about 150
+void pcap_capture::finalize(std::size_t records) {
+    // The first `records` entries of the index are final: their bytes join the final prefix
+    // of out_ (the offsets are into out_, so the others stay).
+    if (records == 0) return;
+    final_bytes_ = records == buffered_.size() ? out_used_ : buffered_[records].offset;
+    finalized_ += records;
+    buffered_.erase(buffered_.begin(), buffered_.begin() + static_cast<std::ptrdiff_t>(records));
+}
+
+void pcap_capture::drain(bool all) {
+    // The final records straight from out_ to the file (an fwrite per record cost about 150
     // instructions, a third of the record; one fwrite per buffer still copied every byte into
     // stdio's buffer first); the others move to the front. Nothing is written once a write
     // has failed.
-    const std::size_t bytes = records == buffered_.size() ? out_used_ : buffered_[records].offset;
+    finalize(all ? buffered_.size() : final_records());
+    const std::size_t bytes = final_bytes_;
     if (bytes > 0 && write_errno_ == 0) write_all(out_.data(), bytes);
-    written_ += records;
     std::memmove(out_.data(), out_.data() + bytes, out_used_ - bytes);
     out_used_ -= bytes;
-    buffered_.erase(buffered_.begin(), buffered_.begin() + static_cast<std::ptrdiff_t>(records));
+    final_bytes_ = 0;
     for (queued& q : buffered_) q.offset -= static_cast<std::uint32_t>(bytes);
     check_file_error("writing");
 }
@@ -287,7 +300,7 @@ void pcap_capture::check_file_error(const char* doing) {
 
 void pcap_capture::flush() {
     if (!is_open()) return;
-    drain(buffered_.size());
+    drain(true);
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("flush failed: ") + std::strerror(errno ? errno : EIO));
 }
@@ -306,6 +319,7 @@ void pcap_capture::release_file() {
     // Anything still pending can no longer be written.
     buffered_.clear();
     out_used_ = 0;
+    final_bytes_ = 0;
 }
 
 void pcap_capture::fail(const std::string& reason) {

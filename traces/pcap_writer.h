@@ -83,7 +83,7 @@ class pcap_capture : public tte::network_observer {
     bool is_open() const { return dumper_ != nullptr; }
     // Records final (older than the latest hook's time minus the horizon: no record to come
     // can go before them), in the file or still in the buffer; and the others.
-    std::uint64_t records_written() const { return written_ + final_records(); }
+    std::uint64_t records_written() const { return finalized_ + final_records(); }
     std::size_t records_pending() const { return buffered_.size() - final_records(); }
     std::uint64_t transmissions_aborted() const { return aborted_; }
     // Bytes held for records (the output buffer and the reorder index): stops growing once
@@ -94,8 +94,10 @@ class pcap_capture : public tte::network_observer {
     bool captures(port_id at) const;
     void add_record(port_id at, const frame& f, ps_t timestamp, bool is_transmit, bool corrupt = false);
     void advance(ps_t event_time) { now_ = std::max(now_, event_time); }
-    std::size_t final_records() const;   // the first so many of buffered_
-    void drain(std::size_t records);     // the first `records` to the file; throws on a write error
+    std::size_t final_records() const;          // the first so many of buffered_
+    void finalize(std::size_t records);         // the first `records` of buffered_ join the final prefix
+    void drain(bool all);                       // the final records (or all) to the file; throws on a write error
+    static constexpr std::size_t index_batch = 64;
     void write_all(const std::uint8_t* bytes, std::size_t n);   // sets write_errno_ on failure
     void check_file_error(const char* doing);
     void release_file();
@@ -116,8 +118,10 @@ class pcap_capture : public tte::network_observer {
     // first bit) and go to the end with one comparison; a reception, up to one wire time
     // late, moves in front of the few records younger than it (their bytes move up). A record
     // is final once older than (latest hook time - horizon): nothing to come can go before
-    // it. When the buffer is full its final records go to the file, the others move to its
-    // start: which ones are final is looked up then, not at every hook. Nothing is allocated
+    // it. Which ones are final is looked up (a binary search) every index_batch records, not
+    // at every hook; final records leave the index, their bytes stay in out_'s final prefix.
+    // When the buffer is full its final records go to the file, the others move to its
+    // start. Nothing is allocated
     // per frame once warm, and a record that arrives in order is not copied between encoding
     // and write(): with every port of a large network captured, a record kept elsewhere was
     // out of the cache by the time it was written.
@@ -134,7 +138,8 @@ class pcap_capture : public tte::network_observer {
     std::size_t out_used_ = 0;
 
     ps_t now_ = 0;                     // latest hook time seen
-    std::uint64_t written_ = 0;        // records in the file
+    std::uint64_t finalized_ = 0;      // records out of the index: in the file or in [0, final_bytes_)
+    std::size_t final_bytes_ = 0;      // out_'s prefix of final records no longer indexed
     std::uint64_t aborted_ = 0;
     int write_errno_ = 0;              // the first failed write's errno; nothing is written after it
 };
