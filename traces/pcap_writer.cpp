@@ -35,7 +35,12 @@ class encoding_cache {
     std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit) {
         slot& s = slots_[(reinterpret_cast<std::uintptr_t>(&f) / alignof(frame)) % slots_.size()];
         if (s.valid && s.limit == limit && same_wire_bytes(s.fields, f)) {
-            std::memcpy(out, s.bytes.data(), s.written);
+            // Most records are short or snapped: one fixed-size copy (inlined, a few vector
+            // moves) instead of a library call; out has room for a whole frame anyway.
+            if (s.written <= short_copy)
+                std::memcpy(out, s.bytes.data(), short_copy);
+            else
+                std::memcpy(out, s.bytes.data(), s.written);
             return s.length;
         }
         s.length = encode_frame_prefix(f, out, limit);
@@ -49,6 +54,7 @@ class encoding_cache {
     }
 
   private:
+    static constexpr std::size_t short_copy = 128;
     struct slot {
         frame fields;
         std::size_t limit = 0;
