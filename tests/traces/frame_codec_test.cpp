@@ -235,13 +235,8 @@ TEST(frame_codec, same_wire_bytes_is_exactly_equal_bytes_on_the_wire) {
     base->data_len = 20;
     for (std::uint8_t i = 0; i < 20; ++i) base->data[i] = static_cast<std::uint8_t>(0x40 + i);
     base->created = 123'456'789;
-    pcf_fields pf;
-    pf.integration_cycle = 5;
-    pf.membership_new = 0x0f;
-    pf.sync_priority = 2;
-    pf.sync_domain = 3;
-    pf.type = 0x2;
-    pf.transparent_clock = 0x1234'5678;
+    // integration cycle, membership, sync priority, sync domain, type (IN), transparent clock
+    const pcf_fields pf{5, 0x0f, 2, 3, 0x2, 0x1234'5678};
     auto pcf = test::pcf_frame(pool, 0x0a, pf);
 
     struct change {
