@@ -97,7 +97,6 @@ class pcap_capture : public tte::network_observer {
     std::size_t final_records() const;          // the first so many of buffered_
     void finalize(std::size_t records);         // the first `records` of buffered_ join the final prefix
     void drain(bool all);                       // the final records (or all) to the file; throws on a write error
-    static constexpr std::size_t index_batch = 64;
     void write_all(const std::uint8_t* bytes, std::size_t n);   // sets write_errno_ on failure
     void check_file_error(const char* doing);
     void release_file();
@@ -121,10 +120,9 @@ class pcap_capture : public tte::network_observer {
     // it. Which ones are final is looked up (a binary search) every index_batch records, not
     // at every hook; final records leave the index, their bytes stay in out_'s final prefix.
     // When the buffer is full its final records go to the file, the others move to its
-    // start. Nothing is allocated
-    // per frame once warm, and a record that arrives in order is not copied between encoding
-    // and write(): with every port of a large network captured, a record kept elsewhere was
-    // out of the cache by the time it was written.
+    // start. Nothing is allocated per frame once warm, and a record that arrives in order is
+    // not copied between encoding and write(): with every port of a large network captured,
+    // a record kept elsewhere was out of the cache by the time it was written.
     struct queued {
         ps_t timestamp;
         const frame* source;     // the frame object reported, to match on_abort
@@ -134,6 +132,7 @@ class pcap_capture : public tte::network_observer {
         bool is_transmit;
     };
     std::vector<queued> buffered_;
+    static constexpr std::size_t index_batch = 64;   // entries at which the final ones leave
     std::vector<std::uint8_t> out_;
     std::size_t out_used_ = 0;
 
