@@ -44,8 +44,8 @@ class encoding_cache {
             return s.length;
         }
         s.length = encode_frame_prefix(f, out, limit);
-        // encode_frame_prefix writes the whole frame, or at least 64 bytes and the limit.
-        s.written = std::min<std::size_t>(s.length, std::max<std::size_t>(limit, min_frame_bytes));
+        // What a record keeps of it: the limit (a snap length), or the whole frame.
+        s.written = std::min<std::size_t>(s.length, limit);
         std::memcpy(s.bytes.data(), out, s.written);
         s.fields.assign_fields(f);
         s.limit = limit;
@@ -59,7 +59,7 @@ class encoding_cache {
         frame fields;
         std::size_t limit = 0;
         std::size_t length = 0;    // the frame's length, encode_frame_prefix's result
-        std::size_t written = 0;   // bytes of it in `bytes`
+        std::size_t written = 0;   // bytes of it in `bytes`: min(length, limit)
         bool valid = false;
         std::array<std::uint8_t, max_frame_bytes> bytes{};
     };

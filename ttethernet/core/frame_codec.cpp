@@ -67,8 +67,7 @@ std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) {
 
 std::size_t encode_frame(const frame& f, std::uint8_t* out) { return encode_frame_prefix(f, out, max_frame_bytes); }
 
-namespace {
-std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit) {
+std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit) {
     const std::size_t n = f.size < min_frame_bytes ? min_frame_bytes : f.size;
     // Headers and payload header always fit in the 64-byte minimum; beyond that, write
     // (and zero) only what the caller keeps — all of it once the FCS is wanted.
@@ -103,12 +102,6 @@ std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit) {
     }
     return n;
 }
-} // namespace
-
-std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t limit) {
-    return encode(f, out, limit);
-}
-
 
 std::optional<decoded_frame> decode_frame(const std::uint8_t* b, std::size_t n) {
     if (n < eth_header_bytes + fcs_bytes) return std::nullopt;
