@@ -100,7 +100,10 @@ void tte_device::set_pcf_fault(bool active, bool replace_membership, std::uint32
 
 // --- local-time actions ------------------------------------------------------------------
 
-void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t index, frame_ref frame, std::int64_t arg) {
+// (Inline: at_local is on the path of every action.)
+[[gnu::always_inline]] inline void tte_device::at_local_in_order(ps_t local_time, std::uint64_t seq, std::uint32_t kind,
+                                                                 std::uint32_t index, frame_ref frame,
+                                                                 std::int64_t arg) {
     // The fields are passed and stored one by one, and the heap is sifted by hand, so that
     // no struct is built on the stack and read back at once as wider words than were
     // written (the processor cannot forward such stores to the load: a stall per action).
@@ -118,8 +121,12 @@ void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t ind
     p.act.index = index;
     p.act.frame = std::move(frame);
     p.act.arg = arg;
-    push_entry(local_time, seq_++, slot, kind);
+    push_entry(local_time, seq, slot, kind);
     if (armed_local_ < 0 || local_time < armed_local_) arm_actions();
+}
+
+void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t index, frame_ref frame, std::int64_t arg) {
+    at_local_in_order(local_time, seq_++, kind, index, std::move(frame), arg);
 }
 
 // A binary min-heap on (local, seq) with std::make_heap's layout (step_clock rebuilds it so).
@@ -286,6 +293,13 @@ void tte_device::set_timer(std::uint32_t id, ps_t at) {
     // 32 bits: an action void by 2^32 re-arms of its timer would have to stay pending that long.
     const std::uint32_t gen = ++generation(id);
     at_local(at, sync_timer, id, {}, static_cast<std::int64_t>(gen));
+}
+
+void tte_device::set_ranked_timer(std::uint32_t id, ps_t at, std::uint32_t rank) {
+    // Ordinary actions take sequence numbers from timer_ranks on: a rank comes before all of them.
+    assert(rank < timer_ranks);
+    const std::uint32_t gen = ++generation(id);
+    at_local_in_order(at, rank, sync_timer, id, {}, static_cast<std::int64_t>(gen));
 }
 
 void tte_device::cancel_timer(std::uint32_t id) { ++generation(id); }

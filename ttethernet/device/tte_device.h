@@ -158,6 +158,9 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
         std::uint64_t epoch = 0;   // actions of an earlier life (before a failure) are void
         action act;
     };
+    // at_local with the entry's place among actions due at the same local time (`seq`).
+    void at_local_in_order(ps_t local_time, std::uint64_t seq, std::uint32_t kind, std::uint32_t index,
+                           frame_ref frame, std::int64_t arg);
     void serve_actions();
     void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
     void place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
@@ -169,6 +172,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     // sync_context
     ps_t local_now() const override { return clock_.local_now(); }
     void set_timer(std::uint32_t id, ps_t at) override;
+    void set_ranked_timer(std::uint32_t id, ps_t at, std::uint32_t rank) override;
     void cancel_timer(std::uint32_t id) override;
     void dispatch_pcf(const pcf_fields& f) override;
     void step_clock(ps_t delta, const char* why) override;
@@ -191,7 +195,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     // a separate vector of free indices was one more cache line per action.
     static constexpr std::uint32_t no_slot = ~std::uint32_t{0};
     std::uint32_t free_slot_ = no_slot;
-    std::uint64_t seq_ = 0;
+    std::uint64_t seq_ = timer_ranks;   // 0 .. timer_ranks - 1: ranked timers (set_ranked_timer)
     std::uint64_t epoch_ = 0;
     timer action_due_;
     ps_t armed_local_ = -1;

@@ -56,7 +56,7 @@ struct sc_role::rules {
         r.rounds_.accept(in.pcf->port, in.pcf->fields.membership_new, *in.deviation);
     }
     static void accumulate_async(sc_role& r, const in_t& in) {
-        r.rounds_.accept_out_of_schedule(in.pcf->fields.membership_new);
+        r.rounds_.accept_out_of_schedule(in.pcf->fields.membership_new, in.pcf->permanence_pit);
     }
     static void count_cycle(sc_role& r, const in_t&) { ++r.stable_counter_; }
     static void zero_counter(sc_role& r, const in_t&) { r.stable_counter_ = 0; }
@@ -108,7 +108,8 @@ struct sc_role::rules {
     };
 };
 
-sc_role::sc_role(const sync_params& p, sync_context& ctx) : p_(p), ctx_(ctx), rounds_(p, ctx) {}
+sc_role::sc_role(const sync_params& p, sync_context& ctx, async_events arming)
+    : p_(p), ctx_(ctx), rounds_(p, ctx, arming) {}
 
 std::string sc_role::transition_table_markdown() {
     return tte::transition_table_markdown(rules::table, +[](smc_event e) { return to_string(e); });

@@ -22,7 +22,9 @@ struct sc_stats {
 
 class sc_role : public sync_role {
   public:
-    sc_role(const sync_params& p, sync_context& ctx);
+    // `arming`: lazy (async eval and rotation only while the async membership holds a bit);
+    // ranked_every_cycle gives the same behaviour with every cycle event armed (tests).
+    sc_role(const sync_params& p, sync_context& ctx, async_events arming = async_events::lazy);
 
     void power_on() override;
     void on_permanent(const permanent_pcf& pcf) override;

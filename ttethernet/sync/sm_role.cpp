@@ -151,7 +151,7 @@ struct sm_role::rules {
         r.rounds_.accept(in.pcf->port, in.pcf->fields.membership_new, *in.deviation);
     }
     static void accumulate_async(sm_role& r, const in_t& in) {
-        r.rounds_.accept_out_of_schedule(in.pcf->fields.membership_new);
+        r.rounds_.accept_out_of_schedule(in.pcf->fields.membership_new, in.pcf->permanence_pit);
     }
     static void dispatch_in(sm_role& r, const in_t&) { r.send(pcf_type::integration); }
     static void count_cycle(sm_role& r, const in_t&) { ++r.stable_counter_; }

@@ -113,7 +113,8 @@ bool clique_guard(std::string& why, std::uint32_t async_popcount, const char* th
 
 // ---- smc_rounds ----
 
-smc_rounds::smc_rounds(const sync_params& p, sync_context& ctx) : p_(p), ctx_(ctx), cycle_(p.int_cycle_duration) {}
+smc_rounds::smc_rounds(const sync_params& p, sync_context& ctx, async_events arming)
+    : p_(p), ctx_(ctx), arming_(arming), cycle_(p.int_cycle_duration) {}
 
 ps_t smc_rounds::correct_clock() {
     const bool any = !round_.empty();
@@ -134,6 +135,20 @@ ps_t smc_rounds::pit_of(std::size_t k) const {
     }
 }
 
+void smc_rounds::arm(std::size_t k) {
+    const std::uint32_t id = first_cycle_timer_id + static_cast<std::uint32_t>(k);
+    armed_[k] = true;
+    if (arming_ != async_events::every_cycle && is_async_event(k))
+        ctx_.set_ranked_timer(id, at_[k], static_cast<std::uint32_t>(k));
+    else
+        ctx_.set_timer(id, at_[k]);
+}
+
+void smc_rounds::pass_unarmed(ps_t local) {
+    for (const std::size_t k : {async_eval_k, async_rotate_k})
+        if (!armed_[k] && at_[k] <= local) at_[k] += ((local - at_[k]) / cycle_ + 1) * cycle_;
+}
+
 void smc_rounds::start_cycles(ps_t from) {
     running_ = true;
     const ps_t cycle_start = from - position_in_cycle(from, p_);
@@ -141,24 +156,42 @@ void smc_rounds::start_cycles(ps_t from) {
         ps_t at = cycle_start + pit_of(k);
         if (at < from) at += p_.int_cycle_duration;
         at_[k] = at;
-        ctx_.set_timer(first_cycle_timer_id + static_cast<std::uint32_t>(k), at);
+        armed_[k] = false;
+        if (arming_ != async_events::lazy || !is_async_event(k) || !async_.empty()) arm(k);
     }
 }
 
 void smc_rounds::stop_cycles() {
     if (!running_) return;
     running_ = false;
-    for (std::size_t k = 0; k < cycle_event_count; ++k)
-        ctx_.cancel_timer(first_cycle_timer_id + static_cast<std::uint32_t>(k));
+    for (std::size_t k = 0; k < cycle_event_count; ++k) {
+        if (armed_[k]) ctx_.cancel_timer(first_cycle_timer_id + static_cast<std::uint32_t>(k));
+        armed_[k] = false;
+    }
+}
+
+void smc_rounds::accept_out_of_schedule(std::uint32_t membership, ps_t pit) {
+    const bool was_empty = async_.empty();
+    async_.add(membership);
+    if (arming_ != async_events::lazy || !running_ || !was_empty || async_.empty()) return;
+    pass_unarmed(pit);
+    for (const std::size_t k : {async_eval_k, async_rotate_k})
+        if (!armed_[k]) arm(k);
 }
 
 std::optional<smc_event> smc_rounds::on_timer(std::uint32_t id) {
     if (!running_ || id < first_cycle_timer_id || id >= first_cycle_timer_id + cycle_event_count) return std::nullopt;
     const std::size_t k = id - first_cycle_timer_id;
+    // Lazy arming: the pits of unarmed async events up to this one's have passed, before
+    // this event (a clock correction) may step the clock back over them.
+    if (arming_ == async_events::lazy) pass_unarmed(at_[k]);
     // Re-arm from the armed time, not from "now": a clock correction made by this very
     // event (clock_corr) or since the timer was armed must not shift the cycle grid.
     at_[k] += cycle_;
-    ctx_.set_timer(id, at_[k]);
+    armed_[k] = false;
+    const bool idle = arming_ == async_events::lazy &&
+                      ((k == async_eval_k && async_.empty()) || (k == async_rotate_k && async_.empty_after_rotate()));
+    if (!idle) arm(k);
     return cycle_events[k];
 }
 

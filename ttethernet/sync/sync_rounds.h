@@ -86,6 +86,10 @@ class async_membership {
     std::uint32_t current() const { return acc_[cur_]; }
     void rotate() { acc_[cur_] = 0; cur_ ^= 1u; }
     void clear() { acc_ = {0, 0}; cur_ = 0; }
+    // The current accumulator has taken every membership the other one has and more (it has
+    // not been cleared since): both are empty when it is.
+    bool empty() const { return acc_[cur_] == 0; }
+    bool empty_after_rotate() const { return acc_[cur_ ^ 1u] == 0; }
 
   private:
     std::array<std::uint32_t, 2> acc_{0, 0};
@@ -108,9 +112,27 @@ bool clique_guard(std::string& why, std::uint32_t async_popcount, const char* th
 constexpr std::uint32_t state_timer_id = 0;
 constexpr std::uint32_t first_cycle_timer_id = 1;
 
+// How smc_rounds arms the two cyclic events that concern only the async membership.
+enum class async_events : std::uint8_t {
+    // Every cycle, as ordinary timers (the SM: its async eval also dispatches its IN PCF).
+    every_cycle,
+    // Ranked timers (before every other action due at the same local time), every cycle:
+    // the reference the lazy arming below must reproduce exactly (tests compare the two).
+    ranked_every_cycle,
+    // Ranked timers armed only while the async membership holds a bit (the SC): with both
+    // accumulators empty the async eval finds no clique (every threshold is >= 1 and the
+    // relative rule needs a bit) and a rotation changes nothing, so neither needs to run.
+    // The first out-of-schedule PCF arms them at their next pits after its permanence pit;
+    // a rotation that leaves both accumulators empty, or an eval that finds them empty, does
+    // not re-arm its timer. The grid is kept meanwhile: a pit the local time has reached
+    // counts as passed even if a clock correction later steps back over it. The role must
+    // rotate at every async_rotate event.
+    lazy,
+};
+
 class smc_rounds {
   public:
-    smc_rounds(const sync_params& p, sync_context& ctx);
+    smc_rounds(const sync_params& p, sync_context& ctx, async_events arming = async_events::every_cycle);
 
     // --- PCFs ---
     std::optional<ps_t> in_schedule(const permanent_pcf& pcf) const {
@@ -119,7 +141,8 @@ class smc_rounds {
     void accept(std::uint16_t port, std::uint32_t membership, ps_t deviation) {
         round_.offer(port, membership, deviation);
     }
-    void accept_out_of_schedule(std::uint32_t membership) { async_.add(membership); }
+    // An out-of-schedule PCF that became permanent at local time `pit`.
+    void accept_out_of_schedule(std::uint32_t membership, ps_t pit);
     std::uint32_t best_membership() const { return round_.best_membership(); }
     std::uint32_t async_current() const { return async_.current(); }
     const channel_round& round() const { return round_; }
@@ -147,14 +170,22 @@ class smc_rounds {
     static constexpr std::size_t cycle_event_count = 4;
     static constexpr smc_event cycle_events[cycle_event_count] = {smc_event::async_eval, smc_event::sync_eval,
                                                                   smc_event::clock_corr, smc_event::async_rotate};
+    static constexpr std::size_t async_eval_k = 0, async_rotate_k = 3;
+    static bool is_async_event(std::size_t k) { return k == async_eval_k || k == async_rotate_k; }
     ps_t pit_of(std::size_t k) const;
+    void arm(std::size_t k);   // cycle timer k at at_[k]
+    // Lazy arming: move the grid of the async events not armed past local time `local` (a
+    // pit at `local` itself counts as passed: a ranked timer runs first).
+    void pass_unarmed(ps_t local);
 
     const sync_params& p_;
     sync_context& ctx_;
     channel_round round_;
     async_membership async_;
     bool running_ = false;
-    std::array<ps_t, cycle_event_count> at_{};   // local time each cycle timer is armed at
+    const async_events arming_;
+    std::array<ps_t, cycle_event_count> at_{};   // local time each cycle timer is armed at (its next pit)
+    std::array<bool, cycle_event_count> armed_{};
     // p_.int_cycle_duration, next to at_: the timers re-arm every cycle, and p_ (the device's
     // parameters) is a cache line elsewhere, cold in a large network.
     const ps_t cycle_;

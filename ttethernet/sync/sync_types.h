@@ -143,6 +143,12 @@ class sync_context {
     // One-shot timer `id` (role-defined, < 32) at local time `at`; replaces a pending timer
     // with the same id. A time already passed fires at once (after the current call).
     virtual void set_timer(std::uint32_t id, ps_t at) = 0;
+    // Like set_timer, for a timer that runs before every other action due at the same local
+    // time however late it was armed (such timers among themselves by `rank`, < 16). A timer
+    // armed only when needed (smc_rounds' lazy async events) then runs where one re-armed a
+    // cycle earlier would have.
+    static constexpr std::uint32_t timer_ranks = 16;
+    virtual void set_ranked_timer(std::uint32_t id, ps_t at, std::uint32_t rank) = 0;
     virtual void cancel_timer(std::uint32_t id) = 0;
     // Send a PCF now on every port (TC starts at 0; the device accumulates it).
     virtual void dispatch_pcf(const pcf_fields& f) = 0;

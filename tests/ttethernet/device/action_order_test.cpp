@@ -73,6 +73,33 @@ TEST(action_order, by_local_time_then_by_scheduling_order) {
     }
 }
 
+// Ranked timers (set_ranked_timer) run before every other action due at the same local
+// time, by rank, however late they were armed: timers 0..19 as above, then 20..23 ranked
+// 3, 2, 1, 0 at the first two instants (100 us: 20, 21; 110 us: 22, 23).
+struct ranked_role : ordering_role {
+    using ordering_role::ordering_role;
+    void power_on() override {
+        for (std::uint32_t i = 0; i < 20; ++i) ctx.set_timer(i, due(i));
+        for (std::uint32_t i = 20; i < timers; ++i) ctx.set_ranked_timer(i, 100 * us + (i - 20) / 2 * 10 * us, 23 - i);
+    }
+};
+std::unique_ptr<sync_role> make_ranked_role(const sync_params&, sync_context& ctx, std::uint32_t) {
+    auto r = std::make_unique<ranked_role>(ctx);
+    g_role = r.get();
+    return r;
+}
+
+TEST(action_order, ranked_timers_come_first_at_their_instant_by_rank) {
+    role_bench b(&make_ranked_role, ps_per_ms);
+    // By hand: 100 us: ranked 21 (rank 2), 20 (rank 3), then 0, 5, 10, 15 in scheduling
+    // order; 110 us: 23 (rank 0), 22 (rank 1), then 3, 8, 13, 18; 120 us: 1, 6, 11, 16;
+    // 130 us: 4, 9, 14, 19; 140 us: 2, 7, 12, 17.
+    const std::vector<std::uint32_t> expected{21, 20, 0, 5, 10, 15, 23, 22, 3, 8, 13, 18,
+                                              1,  6,  11, 16, 4, 9, 14, 19, 2, 7, 12, 17};
+    ASSERT_EQ(g_role->fired.size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_EQ(g_role->fired[k].first, expected[k]) << k;
+}
+
 // A role whose 24 timers re-arm themselves 1 ms later each time they fire.
 struct periodic_role : ordering_role {
     using ordering_role::ordering_role;

@@ -12,7 +12,7 @@
 //
 // run_until_real()/run_for()/run_until_local() deliver every due event in time order;
 // events at the same real time run in the order they were scheduled (a re-armed timer
-// counts as newly scheduled). Everything the role does is recorded with both times.
+// counts as newly scheduled), ranked timers before all others. Everything the role does is recorded with both times.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -57,6 +57,7 @@ class fake_context final : public sync_context {
     std::vector<state_change> states;
     std::vector<dispatched> sent;
     std::vector<clock_step> steps;
+    std::uint64_t timers_fired = 0;
     // Optional hook called after each dispatch is recorded (e.g. to loop PCFs back).
     std::function<void(const dispatched&)> on_dispatch;
 
@@ -117,6 +118,10 @@ class fake_context final : public sync_context {
 
     // --- sync_context -----------------------------------------------------------------
     void set_timer(std::uint32_t id, ps_t at) override { timers_.at(id) = timer{at, next_seq_++}; }
+    // Before everything else due at the same time, by rank (as the device orders them).
+    void set_ranked_timer(std::uint32_t id, ps_t at, std::uint32_t rank) override {
+        timers_.at(id) = timer{at, rank};
+    }
     void cancel_timer(std::uint32_t id) override { timers_.at(id).reset(); }
     void dispatch_pcf(const pcf_fields& f) override {
         dispatched d{real_, local_now(), f};
@@ -168,6 +173,7 @@ class fake_context final : public sync_context {
 
         real_ = best_real;
         if (kind == a_timer) {
+            ++timers_fired;
             timers_[which].reset();
             if (role_) role_->on_timer(static_cast<std::uint32_t>(which));
         } else {
@@ -182,7 +188,7 @@ class fake_context final : public sync_context {
     sync_role* role_ = nullptr;
     ps_t real_ = 0;
     ps_t offset_ = 0;
-    std::uint64_t next_seq_ = 0;
+    std::uint64_t next_seq_ = timer_ranks;   // below: ranked timers
     std::array<std::optional<timer>, 32> timers_{};
     std::vector<injection> pending_;
 };

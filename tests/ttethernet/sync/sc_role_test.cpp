@@ -2,6 +2,9 @@
 // compressed INs injected by hand. Parameters and timing chain: smc_test_params.h.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <random>
+
 #include "tests/ttethernet/sync/fake_context.h"
 #include "tests/ttethernet/sync/smc_test_params.h"
 #include "ttethernet/sync/sc_role.h"
@@ -17,7 +20,10 @@ struct sc_bench {
     sync_params p;
     fake_context ctx;
     sc_role sc;
-    explicit sc_bench(sync_params params = smc_test_params()) : p(params), sc(p, ctx) { ctx.attach(sc); }
+    explicit sc_bench(sync_params params = smc_test_params(), async_events arming = async_events::lazy)
+        : p(params), sc(p, ctx, arming) {
+        ctx.attach(sc);
+    }
 };
 
 pcf_fields in_pcf(std::uint32_t cycle, std::uint32_t membership) {
@@ -177,6 +183,94 @@ TEST(sc_role, ignores_cs_ca_and_foreign_domains) {
     c.ctx.inject_at_local(1500 * us, make_pcf(pcf_type::coldstart_ack, 0, all6));
     c.ctx.run_until_real(cycle_real(2));
     EXPECT_EQ(c.sc.state(), sync_state::sync);
+}
+
+// The SC arms its async eval and rotation only while its async membership holds a bit
+// (smc_rounds, async_events::lazy). Against the same SC with both armed every cycle, over
+// 400 cycles of seeded random traffic: in-schedule INs early and late (clock corrections
+// both ways), now and then too weak (sync lost), out-of-schedule INs at random instants,
+// exactly on the async pits and right after a correction's step, sometimes enough for a
+// clique. Every state change, clock step and async membership must be the same.
+void run_random_cluster(sc_bench& b, std::uint32_t seed) {
+    const ps_t eval_pit = b.p.sm_dispatch_pit;
+    std::mt19937 rng(seed);
+    auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+    auto bits = [&](int n) {
+        std::uint32_t m = 0;
+        while (static_cast<int>(popcount(m)) < n) m |= 1u << pick(0, 5);
+        return m;
+    };
+    b.sc.power_on();
+    b.ctx.inject_at_real(500 * us, in_pcf(0, all6));
+    b.ctx.run_until_real(500 * us);
+    for (int k = 1; k <= 400; ++k) {
+        const ps_t cycle = k * ms;   // local
+        const std::uint32_t ic = static_cast<std::uint32_t>(k % 4);
+        const ps_t dev = pick(-5000, 5000) * ps_per_ns;   // +-5 us, in ns steps
+        b.ctx.inject_at_local(cycle + sched_pit + dev, in_pcf(ic, pick(0, 9) == 0 ? bits(2) : all6));
+        // Out-of-schedule traffic in one cycle of four: the async membership comes and goes.
+        if (pick(0, 3) != 0) {
+            b.ctx.run_until_local(cycle + 1 * ms - 1);
+            continue;
+        }
+        for (int n = pick(0, 2); n > 0; --n) {
+            const ps_t at = cycle + pick(0, 999) * us + pick(0, 999) * ps_per_ns;
+            if (at > cycle + sched_pit - half_aw - us && at < cycle + sched_pit + half_aw + us) continue;
+            b.ctx.inject_at_local(at, in_pcf(ic, bits(pick(0, 7) == 0 ? 3 : 1)));
+        }
+        switch (pick(0, 5)) {
+        // Exactly on this cycle's rotate pit and on the next eval pit (which runs first decides
+        // what the evals see: the async events rank first).
+        case 0: b.ctx.inject_at_local(cycle + 1 * ms - 160 * tick, in_pcf(ic, bits(pick(1, 3)))); break;
+        case 1: b.ctx.inject_at_local(cycle + 1 * ms + eval_pit, in_pcf((ic + 1) % 4, bits(pick(1, 3)))); break;
+        case 2:   // up to 3 us after this cycle's correction (real_now() + 1: the cycle's start)
+            b.ctx.inject_at_real(b.ctx.real_now() + 1 + corr_pit + pick(1, 3000) * ps_per_ns,
+                                 in_pcf(ic, bits(pick(0, 1) == 0 ? 3 : 1)));
+            break;
+        default: break;
+        }
+        b.ctx.run_until_local(cycle + 1 * ms - 1);
+    }
+}
+
+TEST(sc_role, lazy_async_events_behave_exactly_like_events_armed_every_cycle) {
+    sync_params p = smc_test_params();
+    std::uint64_t restarts = 0, steps_back = 0, saved = 0;
+    // The async eval at the cycle start, and 2 us before the correction pit (corrections of
+    // up to 5 us then step back over it).
+    for (const ps_t eval_pit : {ps_t{0}, corr_pit - 2 * us}) {
+        p.sm_dispatch_pit = eval_pit;
+        for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+            sc_bench lazy(p, async_events::lazy), every(p, async_events::ranked_every_cycle);
+            run_random_cluster(lazy, seed);
+            run_random_cluster(every, seed);
+            const std::string where = "eval pit " + std::to_string(eval_pit) + " ps, seed " + std::to_string(seed);
+            ASSERT_EQ(lazy.ctx.states.size(), every.ctx.states.size()) << where << "\n" << lazy.ctx.state_log();
+            for (std::size_t i = 0; i < lazy.ctx.states.size(); ++i) {
+                EXPECT_EQ(lazy.ctx.states[i].real, every.ctx.states[i].real) << where << ", change " << i;
+                EXPECT_EQ(lazy.ctx.states[i].to, every.ctx.states[i].to) << where << ", change " << i;
+                EXPECT_EQ(lazy.ctx.states[i].reason, every.ctx.states[i].reason) << where << ", change " << i;
+            }
+            ASSERT_EQ(lazy.ctx.steps.size(), every.ctx.steps.size()) << where;
+            for (std::size_t i = 0; i < lazy.ctx.steps.size(); ++i) {
+                EXPECT_EQ(lazy.ctx.steps[i].real, every.ctx.steps[i].real) << where << ", step " << i;
+                EXPECT_EQ(lazy.ctx.steps[i].delta, every.ctx.steps[i].delta) << where << ", step " << i;
+                steps_back += lazy.ctx.steps[i].delta < 0;
+            }
+            EXPECT_EQ(lazy.sc.local_async_membership(), every.sc.local_async_membership()) << where;
+            EXPECT_EQ(lazy.sc.stats().restarts, every.sc.stats().restarts) << where;
+            restarts += lazy.sc.stats().restarts;
+            // The point of it: in a cycle without async membership neither runs.
+            EXPECT_LT(lazy.ctx.timers_fired + 300, every.ctx.timers_fired) << where;
+            saved += every.ctx.timers_fired - lazy.ctx.timers_fired;
+        }
+    }
+    // The traffic did what it is for: cliques and sync losses, corrections both ways.
+    EXPECT_GT(restarts, 8u);
+    EXPECT_GT(steps_back, 100u);
+    std::printf("lazy async events: %llu timer events fewer in 8 x 400 cycles, %llu restarts, %llu steps back\n",
+                static_cast<unsigned long long>(saved), static_cast<unsigned long long>(restarts),
+                static_cast<unsigned long long>(steps_back));
 }
 
 TEST(sc_role, transition_table_covers_its_three_states) {

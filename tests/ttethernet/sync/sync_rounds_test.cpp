@@ -193,12 +193,117 @@ TEST(smc_rounds, reset_forgets_round_and_async_and_stops_cycles) {
     rounds_bench b;
     b.rounds.start_cycles(0);
     b.rounds.accept(0, first_bits(4), 0);
-    b.rounds.accept_out_of_schedule(0b110000);
+    b.rounds.accept_out_of_schedule(0b110000, 0);
     b.rounds.reset();
     EXPECT_FALSE(b.rounds.cycles_running());
     EXPECT_TRUE(b.rounds.round().empty());
     EXPECT_EQ(b.rounds.async_current(), 0u);
     EXPECT_FALSE(b.ctx.timer_pending(first_cycle_timer_id));
+}
+
+// ---- lazy arming of the async events (the SC) ----
+
+// Drives smc_rounds like a role: every cycle event recorded, a rotation at every
+// async_rotate, a correction at every clock_corr.
+struct rounds_role : sync_role {
+    smc_rounds& rounds;
+    fake_context& ctx;
+    std::vector<std::pair<smc_event, ps_t>> events;   // (event, local time)
+    rounds_role(smc_rounds& r, fake_context& c) : rounds(r), ctx(c) {}
+    void power_on() override {}
+    void on_permanent(const permanent_pcf&) override {}
+    void on_timer(std::uint32_t id) override {
+        const std::optional<smc_event> e = rounds.on_timer(id);
+        if (!e) return;
+        events.push_back({*e, ctx.local_now()});
+        if (*e == smc_event::async_rotate) rounds.rotate_async();
+        if (*e == smc_event::clock_corr) rounds.correct_clock();
+    }
+    sync_state state() const override { return sync_state::sync; }
+    sync_role_kind kind() const override { return sync_role_kind::sc; }
+    std::uint32_t local_integration_cycle() const override { return 0; }
+};
+
+struct lazy_bench {
+    sync_params p;
+    fake_context ctx;
+    smc_rounds rounds;
+    rounds_role role;
+    explicit lazy_bench(sync_params params = smc_test_params())
+        : p(params), rounds(p, ctx, async_events::lazy), role(rounds, ctx) {
+        ctx.attach(role);
+    }
+    std::vector<ps_t> times_of(smc_event e) const {
+        std::vector<ps_t> out;
+        for (const auto& [ev, local] : role.events)
+            if (ev == e) out.push_back(local);
+        return out;
+    }
+};
+
+constexpr std::uint32_t eval_timer = first_cycle_timer_id + 0, rotate_timer = first_cycle_timer_id + 3;
+constexpr ps_t rotate_pit = 1 * ms - 160 * tick;   // int_cycle_duration - AW = 987.2 us
+
+TEST(smc_rounds, lazy_async_events_run_only_while_the_async_membership_holds_a_bit) {
+    lazy_bench b;
+    b.rounds.start_cycles(1 * ms + 100 * us);
+    EXPECT_FALSE(b.ctx.timer_pending(eval_timer));
+    EXPECT_FALSE(b.ctx.timer_pending(rotate_timer));
+    EXPECT_TRUE(b.ctx.timer_pending(first_cycle_timer_id + 1));   // sync eval and clock corr: every cycle
+    EXPECT_TRUE(b.ctx.timer_pending(first_cycle_timer_id + 2));
+    b.ctx.run_until_local(5500 * us);
+    EXPECT_TRUE(b.times_of(smc_event::async_eval).empty());
+    EXPECT_TRUE(b.times_of(smc_event::async_rotate).empty());
+    EXPECT_EQ(b.times_of(smc_event::sync_eval).size(), 5u);   // 1.12352 ms .. 5.12352 ms
+
+    // An out-of-schedule PCF permanent at local 5.5 ms arms both at their next pits; a second
+    // one moves nothing.
+    b.rounds.accept_out_of_schedule(0b000100, 5500 * us);
+    EXPECT_EQ(b.ctx.timer_at(eval_timer), 6 * ms);
+    EXPECT_EQ(b.ctx.timer_at(rotate_timer), 5 * ms + rotate_pit);
+    b.rounds.accept_out_of_schedule(0b001000, 5600 * us);
+    EXPECT_EQ(b.ctx.timer_at(eval_timer), 6 * ms);
+    // Both accumulators hold the bits: rotations at 5.9872 ms and 6.9872 ms (the second
+    // leaves both empty), evals at 6 ms (reads 0b1100) and 7 ms (reads nothing, the last).
+    b.ctx.run_until_local(12 * ms);
+    EXPECT_EQ(b.times_of(smc_event::async_rotate), (std::vector<ps_t>{5 * ms + rotate_pit, 6 * ms + rotate_pit}));
+    EXPECT_EQ(b.times_of(smc_event::async_eval), (std::vector<ps_t>{6 * ms, 7 * ms}));
+    EXPECT_FALSE(b.ctx.timer_pending(eval_timer));
+    EXPECT_FALSE(b.ctx.timer_pending(rotate_timer));
+    EXPECT_EQ(b.rounds.async_current(), 0u);
+
+    // Permanent exactly at a rotate pit (12.9872 ms): a ranked timer runs before every other
+    // action at its local time, so that rotation has passed; the next is a cycle later.
+    b.ctx.run_until_local(12 * ms + rotate_pit);
+    b.rounds.accept_out_of_schedule(0b000001, 12 * ms + rotate_pit);
+    EXPECT_EQ(b.ctx.timer_at(rotate_timer), 13 * ms + rotate_pit);
+    EXPECT_EQ(b.ctx.timer_at(eval_timer), 13 * ms);
+    // A PCF without a bit arms nothing.
+    lazy_bench c;
+    c.rounds.start_cycles(0);
+    c.rounds.accept_out_of_schedule(0, 500 * us);
+    EXPECT_FALSE(c.ctx.timer_pending(eval_timer));
+    EXPECT_FALSE(c.ctx.timer_pending(rotate_timer));
+}
+
+TEST(smc_rounds, a_pit_the_clock_reached_stays_passed_when_a_correction_steps_back_over_it) {
+    // The async eval 1 us before the clock correction pit (129 us), the correction 3 us
+    // back: the local time reads 127 us after it and passes 129 us again.
+    sync_params p = smc_test_params();
+    p.sm_dispatch_pit = corr_pit - 1 * us;
+    lazy_bench b(p);
+    b.rounds.start_cycles(0);
+    b.rounds.accept(0, first_bits(4), 3 * us);   // permanent 3 us late: clock_corr = 3 us
+    b.ctx.run_until_real(corr_pit);              // local = real until the step
+    ASSERT_EQ(b.ctx.steps.size(), 1u);
+    EXPECT_EQ(b.ctx.steps[0].delta, -3 * us);
+    EXPECT_EQ(b.ctx.local_now(), corr_pit - 3 * us);
+    // This cycle's eval pit was reached before the step: an out-of-schedule PCF at 128 us
+    // (after it) arms the next cycle's, as a timer re-armed every cycle would be.
+    b.rounds.accept_out_of_schedule(0b000100, corr_pit - 2 * us);
+    EXPECT_EQ(b.ctx.timer_at(eval_timer), 1 * ms + corr_pit - 1 * us);
+    b.ctx.run_until_local(corr_pit + 10 * us);
+    EXPECT_TRUE(b.times_of(smc_event::async_eval).empty());
 }
 
 // popcount of a membership vector against counting its bits one by one.
