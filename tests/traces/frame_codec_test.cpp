@@ -53,6 +53,50 @@ TEST(crc32, table_driven_equals_the_bitwise_definition) {
     EXPECT_EQ(crc32_ieee(data.data() + 3, 1514), bitwise(data.data() + 3, 1514));
 }
 
+std::uint32_t bitwise_crc32(const std::uint8_t* p, std::size_t n) {
+    std::uint32_t c = 0xffffffffu;
+    for (std::size_t i = 0; i < n; ++i) {
+        c ^= p[i];
+        for (int k = 0; k < 8; ++k) c = (c & 1) ? (c >> 1) ^ 0xedb88320u : c >> 1;
+    }
+    return ~c;
+}
+
+// The CRC of a buffer that ends in zeros, its zeros taken as one product by x^(8 z) (up to
+// a frame's worth at a time) or byte by byte, against the bit-serial definition over the
+// whole buffer: every split of content and zeros around the switch-over (256 zeros) and the
+// frame size, and longer runs of zeros than a frame.
+TEST(crc32, zero_padded_equals_the_crc_of_the_whole_buffer) {
+    std::vector<std::uint8_t> data(4000);
+    std::uint32_t x = 777;
+    for (auto& b : data) b = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 16);
+    std::vector<std::uint8_t> buf(data.size());
+    int checked = 0;
+    for (const std::size_t n : {0, 1, 8, 64, 100, 255, 256, 257, 300, 511, 1514, 1518, 1519, 1600, 3036, 3100, 4000})
+        for (const std::size_t content : {0, 1, 7, 42, 250, 254, 255, 256, 257, 1000, 1262, 1263, 1264, 2000, 4000}) {
+            if (content > n + 1) continue;
+            const std::size_t c = std::min(content, n);
+            std::fill(buf.begin(), buf.end(), 0);
+            std::copy(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(c), buf.begin());
+            ASSERT_EQ(crc32_ieee_zero_padded(buf.data(), content, n), bitwise_crc32(buf.data(), n)) << n << " " << content;
+            ++checked;
+        }
+    EXPECT_GT(checked, 150);
+}
+
+// A full-size best-effort frame (a short payload, then zeros): its FCS against the
+// bit-serial CRC of the encoded bytes.
+TEST(frame_codec, a_full_size_frame_carries_the_crc_of_all_its_bytes) {
+    frame_pool pool;
+    for (const std::uint8_t data_len : {0, 1, 30, 64}) {
+        auto f = test::critical_frame(pool, traffic_class::rc, 0x101, max_frame_bytes);
+        f->data_len = data_len;
+        for (std::size_t i = 0; i < f->data.size(); ++i) f->data[i] = static_cast<std::uint8_t>(i * 7 + 3);
+        const auto b = encode(*f);
+        EXPECT_EQ(fcs_of(b, max_frame_bytes), bitwise_crc32(b.data(), max_frame_bytes - 4)) << int{data_len};
+    }
+}
+
 TEST(frame_codec, fcs_is_crc_of_the_frame_lsb_first_with_the_802_3_residue) {
     frame_pool pool;
     auto f = test::critical_frame(pool, traffic_class::tt, 0x100, 100);

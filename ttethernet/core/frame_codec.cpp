@@ -24,6 +24,42 @@ constexpr crc_tables make_crc_tables() {
 }
 constexpr crc_tables crc_table = make_crc_tables();
 
+// The CRC register is a polynomial over GF(2), bit 31 the coefficient of x^0 (reflected).
+// Feeding it a zero byte multiplies it by x^8 modulo the CRC polynomial, so z zero bytes
+// multiply it by x^(8 z): one product with a power looked up here (x^(8 z) for z up to a
+// whole frame) instead of z table steps. Full-size best-effort frames are mostly zeros
+// beyond their headers and payload.
+using zero_powers = std::array<std::uint32_t, max_frame_bytes + 1>;
+constexpr zero_powers make_zero_powers() {
+    zero_powers t{};
+    t[0] = 0x80000000u;   // x^0
+    for (std::size_t z = 1; z < t.size(); ++z) t[z] = crc_table[0][t[z - 1] & 0xff] ^ (t[z - 1] >> 8);
+    return t;
+}
+constexpr zero_powers zero_power = make_zero_powers();
+
+// a * b modulo the CRC polynomial, both reflected: b times each term of a, b stepping
+// through b, b x, b x^2, ... (branch-free: 32 rounds).
+std::uint32_t multiply_mod_crc(std::uint32_t a, std::uint32_t b) {
+    std::uint32_t product = 0;
+    for (int i = 0; i < 32; ++i) {
+        product ^= b & (0u - ((a >> (31 - i)) & 1u));
+        b = (b >> 1) ^ (0xedb88320u & (0u - (b & 1u)));
+    }
+    return product;
+}
+
+// The register after `n` more bytes, slice by 8 (see crc_table).
+std::uint32_t crc_feed(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
+    for (; n >= 8; n -= 8, p += 8) {
+        c ^= std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
+        c = crc_table[7][c & 0xff] ^ crc_table[6][(c >> 8) & 0xff] ^ crc_table[5][(c >> 16) & 0xff] ^
+            crc_table[4][c >> 24] ^ crc_table[3][p[4]] ^ crc_table[2][p[5]] ^ crc_table[1][p[6]] ^ crc_table[0][p[7]];
+    }
+    for (; n > 0; --n, ++p) c = crc_table[0][(c ^ *p) & 0xff] ^ (c >> 8);
+    return c;
+}
+
 #if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
 constexpr bool big_endian_host = true;
 #else
@@ -53,15 +89,19 @@ std::uint64_t get64(const std::uint8_t* p) {
 
 } // namespace
 
-std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) {
-    std::uint32_t c = 0xffffffffu;
-    const std::uint8_t* p = data;
-    for (; n >= 8; n -= 8, p += 8) {
-        c ^= std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
-        c = crc_table[7][c & 0xff] ^ crc_table[6][(c >> 8) & 0xff] ^ crc_table[5][(c >> 16) & 0xff] ^
-            crc_table[4][c >> 24] ^ crc_table[3][p[4]] ^ crc_table[2][p[5]] ^ crc_table[1][p[6]] ^ crc_table[0][p[7]];
+std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) { return crc_feed(0xffffffffu, data, n) ^ 0xffffffffu; }
+
+std::uint32_t crc32_ieee_zero_padded(const std::uint8_t* data, std::size_t content, std::size_t n) {
+    // Below a few hundred zeros, eight bytes per table step are cheaper than the 32 rounds
+    // of a product (a minimum-size frame's 20-odd zeros: three steps).
+    constexpr std::size_t product_from = 256;
+    if (n < content + product_from) return crc32_ieee(data, n);
+    std::uint32_t c = crc_feed(0xffffffffu, data, content);
+    for (std::size_t zeros = n - content; zeros > 0;) {
+        const std::size_t z = std::min<std::size_t>(zeros, max_frame_bytes);
+        c = multiply_mod_crc(zero_power[z], c);
+        zeros -= z;
     }
-    for (; n > 0; --n, ++p) c = crc_table[0][(c ^ *p) & 0xff] ^ (c >> 8);
     return c ^ 0xffffffffu;
 }
 
@@ -77,6 +117,7 @@ std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t l
     std::memcpy(out + 6, f.src.bytes.data(), 6);
     put16(out + 12, f.ethertype);
     std::uint8_t* p = out + eth_header_bytes;
+    std::size_t content = eth_header_bytes + pcf_body_bytes;   // bytes that may be non-zero
     if (f.cls == traffic_class::pcf) {
         put32(p + 0, f.pcf.integration_cycle);
         put32(p + 4, f.pcf.membership_new);
@@ -93,10 +134,13 @@ std::size_t encode_frame_prefix(const frame& f, std::uint8_t* out, std::size_t l
         put32(p + 6, f.seq);
         put64(p + 10, static_cast<std::uint64_t>(f.created));
         const std::size_t room = keep - eth_header_bytes - ttesim_header_bytes - (keep == n ? fcs_bytes : 0);
-        std::memcpy(p + ttesim_header_bytes, f.data.data(), std::min<std::size_t>(f.data_len, room));
+        const std::size_t payload = std::min({std::size_t{f.data_len}, f.data.size(), room});
+        std::memcpy(p + ttesim_header_bytes, f.data.data(), payload);
+        content = eth_header_bytes + ttesim_header_bytes + payload;
     }
     if (keep == n) {
-        const std::uint32_t fcs = crc32_ieee(out, n - fcs_bytes);
+        // Everything after `content` is the zero fill above.
+        const std::uint32_t fcs = crc32_ieee_zero_padded(out, content, n - fcs_bytes);
         // The FCS goes out least significant byte first.
         for (int i = 0; i < 4; ++i) out[n - 4 + i] = std::uint8_t(fcs >> (8 * i));
     }

@@ -47,6 +47,9 @@ inline bool same_wire_bytes(const frame& a, const frame& b) {
 }
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n);
+// crc32_ieee(data, n) for data whose bytes from `content` on are all zero: a long run of
+// them costs one product instead of a step per eight bytes.
+std::uint32_t crc32_ieee_zero_padded(const std::uint8_t* data, std::size_t content, std::size_t n);
 
 // What a capture tells about a frame written by encode_frame (or by another tool).
 struct decoded_frame {
