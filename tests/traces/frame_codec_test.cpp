@@ -33,26 +33,7 @@ TEST(crc32, check_value_of_123456789) {
 
 TEST(crc32, empty_input) { EXPECT_EQ(crc32_ieee(nullptr, 0), 0u); }
 
-// The table-driven CRC (eight bytes per step) against the bit-serial definition of the
-// IEEE 802.3 CRC-32, for every length up to 64 and every alignment of the start.
-TEST(crc32, table_driven_equals_the_bitwise_definition) {
-    const auto bitwise = [](const std::uint8_t* p, std::size_t n) {
-        std::uint32_t c = 0xffffffffu;
-        for (std::size_t i = 0; i < n; ++i) {
-            c ^= p[i];
-            for (int k = 0; k < 8; ++k) c = (c & 1) ? (c >> 1) ^ 0xedb88320u : c >> 1;
-        }
-        return ~c;
-    };
-    std::vector<std::uint8_t> data(1600);
-    std::uint32_t x = 12345;
-    for (auto& b : data) b = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 16);
-    for (std::size_t start = 0; start < 8; ++start)
-        for (std::size_t n = 0; n <= 64; ++n)
-            ASSERT_EQ(crc32_ieee(data.data() + start, n), bitwise(data.data() + start, n)) << start << " " << n;
-    EXPECT_EQ(crc32_ieee(data.data() + 3, 1514), bitwise(data.data() + 3, 1514));
-}
-
+// The bit-serial definition of the IEEE 802.3 CRC-32.
 std::uint32_t bitwise_crc32(const std::uint8_t* p, std::size_t n) {
     std::uint32_t c = 0xffffffffu;
     for (std::size_t i = 0; i < n; ++i) {
@@ -62,10 +43,22 @@ std::uint32_t bitwise_crc32(const std::uint8_t* p, std::size_t n) {
     return ~c;
 }
 
-// The CRC of a buffer that ends in zeros, its zeros taken as one product by x^(8 z) (up to
-// a frame's worth at a time) or byte by byte, against the bit-serial definition over the
-// whole buffer: every split of content and zeros around the switch-over (256 zeros) and the
-// frame size, and longer runs of zeros than a frame.
+// The table-driven CRC (eight bytes per step) against the bit-serial definition, for every
+// length up to 64 and every alignment of the start.
+TEST(crc32, table_driven_equals_the_bitwise_definition) {
+    std::vector<std::uint8_t> data(1600);
+    std::uint32_t x = 12345;
+    for (auto& b : data) b = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 16);
+    for (std::size_t start = 0; start < 8; ++start)
+        for (std::size_t n = 0; n <= 64; ++n)
+            ASSERT_EQ(crc32_ieee(data.data() + start, n), bitwise_crc32(data.data() + start, n)) << start << " " << n;
+    EXPECT_EQ(crc32_ieee(data.data() + 3, 1514), bitwise_crc32(data.data() + 3, 1514));
+}
+
+// The CRC of a buffer that ends in zeros, a long run of them taken as one product by
+// x^(8 z) (a frame's worth at a time), a short one by the table steps, against the
+// bit-serial definition over the whole buffer: splits of content and zeros around the
+// switch-over (256 zeros) and the frame size, and longer runs of zeros than a frame.
 TEST(crc32, zero_padded_equals_the_crc_of_the_whole_buffer) {
     std::vector<std::uint8_t> data(4000);
     std::uint32_t x = 777;

@@ -12,7 +12,8 @@
 //
 // run_until_real()/run_for()/run_until_local() deliver every due event in time order;
 // events at the same real time run in the order they were scheduled (a re-armed timer
-// counts as newly scheduled), ranked timers before all others. Everything the role does is recorded with both times.
+// counts as newly scheduled), ranked timers before all others. Everything the role does is
+// recorded with both times.
 #include <array>
 #include <cstdint>
 #include <functional>
