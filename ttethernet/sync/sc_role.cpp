@@ -108,8 +108,17 @@ struct sc_role::rules {
     };
 };
 
+namespace {
+// Lazy arming only where it changes nothing: with a threshold of 0 (never derived so; the
+// parameter check rejects it) an empty async membership would already be a clique.
+async_events arming_for(const sync_params& p, async_events wanted) {
+    const bool empty_is_no_clique = p.thresholds.sc_sync_async > 0 && p.thresholds.sc_stable_async > 0;
+    return wanted == async_events::lazy && !empty_is_no_clique ? async_events::ranked_every_cycle : wanted;
+}
+} // namespace
+
 sc_role::sc_role(const sync_params& p, sync_context& ctx, async_events arming)
-    : p_(p), ctx_(ctx), rounds_(p, ctx, arming) {}
+    : p_(p), ctx_(ctx), rounds_(p, ctx, arming_for(p, arming)) {}
 
 std::string sc_role::transition_table_markdown() {
     return tte::transition_table_markdown(rules::table, +[](smc_event e) { return to_string(e); });

@@ -273,6 +273,18 @@ TEST(sc_role, lazy_async_events_behave_exactly_like_events_armed_every_cycle) {
                 static_cast<unsigned long long>(steps_back));
 }
 
+// A threshold of 0 (hand-set; derived thresholds are >= 1) makes an empty async membership
+// a clique: the SC then arms its async eval every cycle and restarts at the first one.
+TEST(sc_role, an_async_threshold_of_zero_finds_a_clique_in_an_empty_membership) {
+    sync_params p = smc_test_params();
+    p.thresholds.sc_sync_async = 0;
+    sc_bench b(p);
+    integrate(b);
+    b.ctx.run_until_real(cycle_real(1));
+    expect_change(b.ctx, 2, sync_state::sync, sync_state::integrate, cycle_real(1),
+                  "async clique: popcount 0 >= sc_sync_async 0");
+}
+
 TEST(sc_role, transition_table_covers_its_three_states) {
     const std::string md = sc_role::transition_table_markdown();
     for (const char* s : {"| INTEGRATE |", "| SYNC |", "| STABLE |"}) EXPECT_NE(md.find(s), std::string::npos) << md;
