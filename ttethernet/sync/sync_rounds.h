@@ -119,9 +119,9 @@ enum class async_events : std::uint8_t {
     // Ranked timers (before every other action due at the same local time), every cycle:
     // the reference the lazy arming below must reproduce exactly (tests compare the two).
     ranked_every_cycle,
-    // Ranked timers armed only while the async membership holds a bit (the SC): with both
-    // accumulators empty the async eval finds no clique (every threshold is >= 1 and the
-    // relative rule needs a bit) and a rotation changes nothing, so neither needs to run.
+    // Ranked timers armed only while the async membership holds a bit (the SC, when its async
+    // thresholds are >= 1): with both accumulators empty the async eval then finds no clique
+    // (the relative rule needs a bit too) and a rotation changes nothing, so neither needs to run.
     // The first out-of-schedule PCF arms them at their next pits after its permanence pit;
     // a rotation that leaves both accumulators empty, or an eval that finds them empty, does
     // not re-arm its timer. The grid is kept meanwhile: a pit the local time has reached
