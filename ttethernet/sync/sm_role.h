@@ -38,7 +38,10 @@ struct sm_stats {
 
 class sm_role : public sync_role {
   public:
-    sm_role(const sync_params& p, sync_context& ctx, std::uint32_t own_bit_index);
+    // `arming`: lazy_rotation (the async rotation only while the async membership holds a
+    // bit, where that is the same as every cycle: async_events); every_cycle for comparison.
+    sm_role(const sync_params& p, sync_context& ctx, std::uint32_t own_bit_index,
+            async_events arming = async_events::lazy_rotation);
 
     void power_on() override;
     void on_permanent(const permanent_pcf& pcf) override;

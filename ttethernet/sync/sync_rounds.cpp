@@ -135,10 +135,25 @@ ps_t smc_rounds::pit_of(std::size_t k) const {
     }
 }
 
+bool smc_rounds::ranked(std::size_t k) const {
+    switch (arming_) {
+    case async_events::every_cycle: return false;
+    case async_events::lazy_rotation: return k == async_rotate_k;
+    case async_events::ranked_every_cycle:
+    case async_events::lazy: return k == async_eval_k || k == async_rotate_k;
+    }
+    return false;
+}
+
+bool smc_rounds::lazy(std::size_t k) const {
+    return (arming_ == async_events::lazy && (k == async_eval_k || k == async_rotate_k)) ||
+           (arming_ == async_events::lazy_rotation && k == async_rotate_k);
+}
+
 void smc_rounds::arm(std::size_t k) {
     const std::uint32_t id = first_cycle_timer_id + static_cast<std::uint32_t>(k);
     armed_[k] = true;
-    if (arming_ != async_events::every_cycle && is_async_event(k))
+    if (ranked(k))
         ctx_.set_ranked_timer(id, at_[k], static_cast<std::uint32_t>(k));
     else
         ctx_.set_timer(id, at_[k]);
@@ -157,7 +172,7 @@ void smc_rounds::start_cycles(ps_t from) {
         if (at < from) at += p_.int_cycle_duration;
         at_[k] = at;
         armed_[k] = false;
-        if (arming_ != async_events::lazy || !is_async_event(k) || !async_.empty()) arm(k);
+        if (!lazy(k) || !async_.empty()) arm(k);
     }
 }
 
@@ -173,10 +188,10 @@ void smc_rounds::stop_cycles() {
 void smc_rounds::accept_out_of_schedule(std::uint32_t membership, ps_t pit) {
     const bool was_empty = async_.empty();
     async_.add(membership);
-    if (arming_ != async_events::lazy || !running_ || !was_empty || async_.empty()) return;
+    if (!running_ || !was_empty || async_.empty()) return;
     pass_unarmed(pit);
     for (const std::size_t k : {async_eval_k, async_rotate_k})
-        if (!armed_[k]) arm(k);
+        if (lazy(k) && !armed_[k]) arm(k);
 }
 
 std::optional<smc_event> smc_rounds::on_timer(std::uint32_t id) {
@@ -184,13 +199,13 @@ std::optional<smc_event> smc_rounds::on_timer(std::uint32_t id) {
     const std::size_t k = id - first_cycle_timer_id;
     // Lazy arming: the pits of unarmed async events up to this one's have passed, before
     // this event (a clock correction) may step the clock back over them.
-    if (arming_ == async_events::lazy) pass_unarmed(at_[k]);
+    pass_unarmed(at_[k]);
     // Re-arm from the armed time, not from "now": a clock correction made by this very
     // event (clock_corr) or since the timer was armed must not shift the cycle grid.
     at_[k] += cycle_;
     armed_[k] = false;
-    const bool idle = arming_ == async_events::lazy &&
-                      ((k == async_eval_k && async_.empty()) || (k == async_rotate_k && async_.empty_after_rotate()));
+    const bool idle =
+        lazy(k) && (k == async_eval_k ? async_.empty() : async_.empty_after_rotate());
     if (!idle) arm(k);
     return cycle_events[k];
 }

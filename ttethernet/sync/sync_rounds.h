@@ -112,10 +112,17 @@ bool clique_guard(std::string& why, std::uint32_t async_popcount, const char* th
 constexpr std::uint32_t state_timer_id = 0;
 constexpr std::uint32_t first_cycle_timer_id = 1;
 
-// How smc_rounds arms the two cyclic events that concern only the async membership.
+// How smc_rounds arms the two cyclic events that concern the async membership.
 enum class async_events : std::uint8_t {
-    // Every cycle, as ordinary timers (the SM: its async eval also dispatches its IN PCF).
+    // Every cycle, as ordinary timers.
     every_cycle,
+    // The SM (its async eval also dispatches its IN, so it runs every cycle): the rotation as
+    // in `lazy` below, a ranked timer armed only while the async membership holds a bit. The
+    // same as every_cycle when no other cycle event shares the rotation's pit and a PCF is
+    // permanent within a cycle of its reception (max_transmission_delay < int_cycle_duration:
+    // then a rotation armed a cycle early runs before a PCF permanent at its pit anyway), and
+    // the role steps its clock only through correct_clock() while the cycles run.
+    lazy_rotation,
     // Ranked timers (before every other action due at the same local time), every cycle:
     // the reference the lazy arming below must reproduce exactly (tests compare the two).
     ranked_every_cycle,
@@ -171,7 +178,8 @@ class smc_rounds {
     static constexpr smc_event cycle_events[cycle_event_count] = {smc_event::async_eval, smc_event::sync_eval,
                                                                   smc_event::clock_corr, smc_event::async_rotate};
     static constexpr std::size_t async_eval_k = 0, async_rotate_k = 3;
-    static bool is_async_event(std::size_t k) { return k == async_eval_k || k == async_rotate_k; }
+    bool ranked(std::size_t k) const;   // cycle event k is a ranked timer
+    bool lazy(std::size_t k) const;     // ... armed only while the async membership holds a bit
     ps_t pit_of(std::size_t k) const;
     void arm(std::size_t k);   // cycle timer k at at_[k]
     // Lazy arming: move the grid of the async events not armed past local time `local` (a

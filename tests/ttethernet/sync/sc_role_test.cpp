@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "tests/ttethernet/sync/fake_context.h"
 #include "tests/ttethernet/sync/smc_test_params.h"
@@ -191,7 +192,9 @@ TEST(sc_role, ignores_cs_ca_and_foreign_domains) {
 // both ways), now and then too weak (sync lost), out-of-schedule INs at random instants,
 // exactly on the async pits and right after a correction's step, sometimes enough for a
 // clique. Every state change, clock step and async membership must be the same.
-void run_random_cluster(sc_bench& b, std::uint32_t seed) {
+// Returns the async membership at the end of every cycle.
+std::vector<std::uint32_t> run_random_cluster(sc_bench& b, std::uint32_t seed) {
+    std::vector<std::uint32_t> async_at_cycle_end;
     const ps_t eval_pit = b.p.sm_dispatch_pit;
     std::mt19937 rng(seed);
     auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
@@ -211,6 +214,7 @@ void run_random_cluster(sc_bench& b, std::uint32_t seed) {
         // Out-of-schedule traffic in one cycle of four: the async membership comes and goes.
         if (pick(0, 3) != 0) {
             b.ctx.run_until_local(cycle + 1 * ms - 1);
+            async_at_cycle_end.push_back(b.sc.local_async_membership());
             continue;
         }
         for (int n = pick(0, 2); n > 0; --n) {
@@ -230,7 +234,9 @@ void run_random_cluster(sc_bench& b, std::uint32_t seed) {
         default: break;
         }
         b.ctx.run_until_local(cycle + 1 * ms - 1);
+        async_at_cycle_end.push_back(b.sc.local_async_membership());
     }
+    return async_at_cycle_end;
 }
 
 TEST(sc_role, lazy_async_events_behave_exactly_like_events_armed_every_cycle) {
@@ -242,9 +248,10 @@ TEST(sc_role, lazy_async_events_behave_exactly_like_events_armed_every_cycle) {
         p.sm_dispatch_pit = eval_pit;
         for (std::uint32_t seed = 1; seed <= 4; ++seed) {
             sc_bench lazy(p, async_events::lazy), every(p, async_events::ranked_every_cycle);
-            run_random_cluster(lazy, seed);
-            run_random_cluster(every, seed);
+            const auto lazy_async = run_random_cluster(lazy, seed);
+            const auto every_async = run_random_cluster(every, seed);
             const std::string where = "eval pit " + std::to_string(eval_pit) + " ps, seed " + std::to_string(seed);
+            EXPECT_EQ(lazy_async, every_async) << where << ": async membership at the end of a cycle";
             ASSERT_EQ(lazy.ctx.states.size(), every.ctx.states.size()) << where << "\n" << lazy.ctx.state_log();
             for (std::size_t i = 0; i < lazy.ctx.states.size(); ++i) {
                 EXPECT_EQ(lazy.ctx.states[i].real, every.ctx.states[i].real) << where << ", change " << i;

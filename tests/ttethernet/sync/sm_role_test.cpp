@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <random>
+#include <vector>
 #include <stdexcept>
 
 #include "tests/ttethernet/sync/fake_context.h"
@@ -23,8 +26,9 @@ struct sm_bench {
     sync_params p;
     fake_context ctx;
     sm_role sm;
-    explicit sm_bench(sync_params params = smc_test_params(), std::uint32_t own_bit = 0, ps_t local_at_zero = 0)
-        : p(params), ctx(local_at_zero), sm(p, ctx, own_bit) {
+    explicit sm_bench(sync_params params = smc_test_params(), std::uint32_t own_bit = 0, ps_t local_at_zero = 0,
+                      async_events arming = async_events::lazy_rotation)
+        : p(params), ctx(local_at_zero), sm(p, ctx, own_bit, arming) {
         ctx.attach(sm);
     }
 };
@@ -638,6 +642,112 @@ TEST(sm_role, own_bit_index_must_fit_the_membership_vector) {
 }
 
 // ---- the table ----
+
+// ---- the lazy async rotation ----
+
+// 400 cycles of seeded traffic after integration: the CM's compressed IN early or late
+// (corrections both ways), now and then too weak (sync lost, restart, coldstart timeouts,
+// reintegration), and in one cycle of four out-of-schedule INs at random instants and exactly
+// on the rotation pit, sometimes enough for a clique.
+// Returns the async membership at the end of every cycle.
+std::vector<std::uint32_t> run_random_cluster(sm_bench& b, std::uint32_t seed) {
+    std::vector<std::uint32_t> async_at_cycle_end;
+    std::mt19937 rng(seed);
+    auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+    auto bits = [&](int n) {
+        std::uint32_t m = 0;
+        while (static_cast<int>(popcount(m)) < n) m |= 1u << pick(1, 5);   // bit 0 is the SM's own
+        return m;
+    };
+    const ps_t rotate_pit = b.p.int_cycle_duration - b.p.acceptance_window;
+    integrate(b);
+    // The cluster's grid is real time (cycle_real): a restarted SM realigns to it. The SM's
+    // own pits are on its local clock (cycle k at local k ms while it is synchronised).
+    for (int k = 1; k <= 400; ++k) {
+        const auto ic = static_cast<std::uint32_t>(k % 4);
+        const ps_t dev = pick(-5000, 5000) * ns;
+        b.ctx.inject_at_real(cycle_real(k) + sched_pit + dev, in_pcf(ic, pick(0, 14) == 0 ? bits(2) : all6));
+        if (pick(0, 3) == 0) {
+            for (int n = pick(1, 2); n > 0; --n) {
+                const ps_t at = cycle_real(k) + pick(0, 999) * us + pick(0, 999) * ns;
+                if (at > cycle_real(k) + sched_pit - half_aw - us && at < cycle_real(k) + sched_pit + half_aw + us)
+                    continue;
+                b.ctx.inject_at_real(at, in_pcf(ic, bits(pick(0, 5) == 0 ? 3 : 1)));
+            }
+            if (pick(0, 2) == 0) b.ctx.inject_at_local(k * ms + rotate_pit, in_pcf(ic, bits(pick(1, 3))));
+        }
+        b.ctx.run_until_real(cycle_real(k) + 1 * ms - 1);
+        async_at_cycle_end.push_back(b.sm.local_async_membership());
+    }
+    return async_at_cycle_end;
+}
+
+// The SM arms its rotation only while its async membership holds a bit (async_events::
+// lazy_rotation): against the SM with the rotation armed every cycle, as before, the same
+// state changes, clock steps, dispatched PCFs and async membership.
+TEST(sm_role, a_lazy_async_rotation_behaves_exactly_like_one_armed_every_cycle) {
+    std::uint64_t restarts = 0, saved = 0, steps_back = 0;
+    // The correction pit as in the timing chain, and 2 us after the rotation pit (a correction
+    // of up to 5 us back then steps over it).
+    for (const ps_t corr : {corr_pit, 1 * ms - 160 * tick + 2 * us}) {
+        sync_params p = smc_test_params();
+        p.smc_clock_corr_pit = corr;
+        for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+            sm_bench lazy(p, 0, 0, async_events::lazy_rotation), every(p, 0, 0, async_events::every_cycle);
+            const auto lazy_async = run_random_cluster(lazy, seed);
+            const auto every_async = run_random_cluster(every, seed);
+            const std::string where = "corr pit " + std::to_string(corr) + " ps, seed " + std::to_string(seed);
+            EXPECT_EQ(lazy_async, every_async) << where << ": async membership at the end of a cycle";
+            ASSERT_EQ(lazy.ctx.states.size(), every.ctx.states.size()) << where << "\n" << lazy.ctx.state_log();
+            for (std::size_t i = 0; i < lazy.ctx.states.size(); ++i) {
+                EXPECT_EQ(lazy.ctx.states[i].real, every.ctx.states[i].real) << where << ", change " << i;
+                EXPECT_EQ(lazy.ctx.states[i].to, every.ctx.states[i].to) << where << ", change " << i;
+                EXPECT_EQ(lazy.ctx.states[i].reason, every.ctx.states[i].reason) << where << ", change " << i;
+            }
+            ASSERT_EQ(lazy.ctx.steps.size(), every.ctx.steps.size()) << where;
+            for (std::size_t i = 0; i < lazy.ctx.steps.size(); ++i) {
+                EXPECT_EQ(lazy.ctx.steps[i].real, every.ctx.steps[i].real) << where << ", step " << i;
+                EXPECT_EQ(lazy.ctx.steps[i].delta, every.ctx.steps[i].delta) << where << ", step " << i;
+                steps_back += lazy.ctx.steps[i].delta < 0;
+            }
+            ASSERT_EQ(lazy.ctx.sent.size(), every.ctx.sent.size()) << where;
+            for (std::size_t i = 0; i < lazy.ctx.sent.size(); ++i) {
+                EXPECT_EQ(lazy.ctx.sent[i].real, every.ctx.sent[i].real) << where << ", PCF " << i;
+                EXPECT_EQ(lazy.ctx.sent[i].fields.type, every.ctx.sent[i].fields.type) << where << ", PCF " << i;
+                EXPECT_EQ(lazy.ctx.sent[i].fields.membership_new, every.ctx.sent[i].fields.membership_new) << where;
+                EXPECT_EQ(lazy.ctx.sent[i].fields.integration_cycle, every.ctx.sent[i].fields.integration_cycle) << where;
+            }
+            EXPECT_EQ(lazy.sm.stats().restarts, every.sm.stats().restarts) << where;
+            restarts += lazy.sm.stats().restarts;
+            // In a cycle without async membership the rotation does not run.
+            EXPECT_LT(lazy.ctx.timers_fired + 150, every.ctx.timers_fired) << where;
+            saved += every.ctx.timers_fired - lazy.ctx.timers_fired;
+        }
+    }
+    EXPECT_GT(restarts, 8u);
+    EXPECT_GT(steps_back, 100u);
+    std::printf("lazy rotation: %llu timer events fewer in 8 x 400 cycles, %llu restarts, %llu steps back\n",
+                static_cast<unsigned long long>(saved), static_cast<unsigned long long>(restarts),
+                static_cast<unsigned long long>(steps_back));
+}
+
+// Where the rotation shares its pit with another cycle event, or a PCF may take a cycle or
+// more to become permanent, the SM keeps arming it every cycle: same as before, by construction.
+TEST(sm_role, the_rotation_stays_armed_every_cycle_where_laziness_could_reorder_it) {
+    for (int variant = 0; variant < 2; ++variant) {
+        sync_params p = smc_test_params();
+        if (variant == 0) p.smc_clock_corr_pit = 1 * ms - 160 * tick;   // the rotation's pit
+        else p.max_transmission_delay = 1 * ms;
+        sm_bench b(p);
+        integrate(b);
+        b.ctx.run_until_local(1 * ms);
+        EXPECT_TRUE(b.ctx.timer_pending(first_cycle_timer_id + 3)) << variant;   // with no async membership
+        sm_bench lazy;
+        integrate(lazy);
+        lazy.ctx.run_until_local(1 * ms);
+        EXPECT_FALSE(lazy.ctx.timer_pending(first_cycle_timer_id + 3));
+    }
+}
 
 TEST(sm_role, transition_table_prints_every_state_and_orders_tentative_stable_after_sync) {
     const std::string md = sm_role::transition_table_markdown();
