@@ -2,11 +2,11 @@
 // compressed INs injected by hand. Parameters and timing chain: smc_test_params.h.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <random>
 #include <vector>
 
 #include "tests/ttethernet/sync/fake_context.h"
+#include "tests/ttethernet/sync/same_history.h"
 #include "tests/ttethernet/sync/smc_test_params.h"
 #include "ttethernet/sync/sc_role.h"
 
@@ -241,7 +241,7 @@ std::vector<std::uint32_t> run_random_cluster(sc_bench& b, std::uint32_t seed) {
 
 TEST(sc_role, lazy_async_events_behave_exactly_like_events_armed_every_cycle) {
     sync_params p = smc_test_params();
-    std::uint64_t restarts = 0, steps_back = 0, saved = 0;
+    arming_tally tally;
     // The async eval at the cycle start, and 2 us before the correction pit (corrections of
     // up to 5 us then step back over it).
     for (const ps_t eval_pit : {ps_t{0}, corr_pit - 2 * us}) {
@@ -252,32 +252,18 @@ TEST(sc_role, lazy_async_events_behave_exactly_like_events_armed_every_cycle) {
             const auto every_async = run_random_cluster(every, seed);
             const std::string where = "eval pit " + std::to_string(eval_pit) + " ps, seed " + std::to_string(seed);
             EXPECT_EQ(lazy_async, every_async) << where << ": async membership at the end of a cycle";
-            ASSERT_EQ(lazy.ctx.states.size(), every.ctx.states.size()) << where << "\n" << lazy.ctx.state_log();
-            for (std::size_t i = 0; i < lazy.ctx.states.size(); ++i) {
-                EXPECT_EQ(lazy.ctx.states[i].real, every.ctx.states[i].real) << where << ", change " << i;
-                EXPECT_EQ(lazy.ctx.states[i].to, every.ctx.states[i].to) << where << ", change " << i;
-                EXPECT_EQ(lazy.ctx.states[i].reason, every.ctx.states[i].reason) << where << ", change " << i;
-            }
-            ASSERT_EQ(lazy.ctx.steps.size(), every.ctx.steps.size()) << where;
-            for (std::size_t i = 0; i < lazy.ctx.steps.size(); ++i) {
-                EXPECT_EQ(lazy.ctx.steps[i].real, every.ctx.steps[i].real) << where << ", step " << i;
-                EXPECT_EQ(lazy.ctx.steps[i].delta, every.ctx.steps[i].delta) << where << ", step " << i;
-                steps_back += lazy.ctx.steps[i].delta < 0;
-            }
+            expect_same_history(lazy.ctx, every.ctx, where);
             EXPECT_EQ(lazy.sc.local_async_membership(), every.sc.local_async_membership()) << where;
             EXPECT_EQ(lazy.sc.stats().restarts, every.sc.stats().restarts) << where;
-            restarts += lazy.sc.stats().restarts;
+            tally.add(lazy.ctx, every.ctx, lazy.sc.stats().restarts);
             // The point of it: in a cycle without async membership neither runs.
             EXPECT_LT(lazy.ctx.timers_fired + 300, every.ctx.timers_fired) << where;
-            saved += every.ctx.timers_fired - lazy.ctx.timers_fired;
         }
     }
     // The traffic did what it is for: cliques and sync losses, corrections both ways.
-    EXPECT_GT(restarts, 8u);
-    EXPECT_GT(steps_back, 100u);
-    std::printf("lazy async events: %llu timer events fewer in 8 x 400 cycles, %llu restarts, %llu steps back\n",
-                static_cast<unsigned long long>(saved), static_cast<unsigned long long>(restarts),
-                static_cast<unsigned long long>(steps_back));
+    EXPECT_GT(tally.restarts, 8u);
+    EXPECT_GT(tally.steps_back, 100u);
+    tally.print("lazy async events, 8 x 400 cycles");
 }
 
 // A threshold of 0 (hand-set; derived thresholds are >= 1) makes an empty async membership

@@ -6,12 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <random>
 #include <vector>
 #include <stdexcept>
 
 #include "tests/ttethernet/sync/fake_context.h"
+#include "tests/ttethernet/sync/same_history.h"
 #include "tests/ttethernet/sync/smc_test_params.h"
 #include "ttethernet/sync/sm_role.h"
 
@@ -686,7 +686,7 @@ std::vector<std::uint32_t> run_random_cluster(sm_bench& b, std::uint32_t seed) {
 // lazy_rotation): against the SM with the rotation armed every cycle, as before, the same
 // state changes, clock steps, dispatched PCFs and async membership.
 TEST(sm_role, a_lazy_async_rotation_behaves_exactly_like_one_armed_every_cycle) {
-    std::uint64_t restarts = 0, saved = 0, steps_back = 0;
+    arming_tally tally;
     // The correction pit as in the timing chain, and 2 us after the rotation pit (a correction
     // of up to 5 us back then steps over it).
     for (const ps_t corr : {corr_pit, 1 * ms - 160 * tick + 2 * us}) {
@@ -698,37 +698,16 @@ TEST(sm_role, a_lazy_async_rotation_behaves_exactly_like_one_armed_every_cycle) 
             const auto every_async = run_random_cluster(every, seed);
             const std::string where = "corr pit " + std::to_string(corr) + " ps, seed " + std::to_string(seed);
             EXPECT_EQ(lazy_async, every_async) << where << ": async membership at the end of a cycle";
-            ASSERT_EQ(lazy.ctx.states.size(), every.ctx.states.size()) << where << "\n" << lazy.ctx.state_log();
-            for (std::size_t i = 0; i < lazy.ctx.states.size(); ++i) {
-                EXPECT_EQ(lazy.ctx.states[i].real, every.ctx.states[i].real) << where << ", change " << i;
-                EXPECT_EQ(lazy.ctx.states[i].to, every.ctx.states[i].to) << where << ", change " << i;
-                EXPECT_EQ(lazy.ctx.states[i].reason, every.ctx.states[i].reason) << where << ", change " << i;
-            }
-            ASSERT_EQ(lazy.ctx.steps.size(), every.ctx.steps.size()) << where;
-            for (std::size_t i = 0; i < lazy.ctx.steps.size(); ++i) {
-                EXPECT_EQ(lazy.ctx.steps[i].real, every.ctx.steps[i].real) << where << ", step " << i;
-                EXPECT_EQ(lazy.ctx.steps[i].delta, every.ctx.steps[i].delta) << where << ", step " << i;
-                steps_back += lazy.ctx.steps[i].delta < 0;
-            }
-            ASSERT_EQ(lazy.ctx.sent.size(), every.ctx.sent.size()) << where;
-            for (std::size_t i = 0; i < lazy.ctx.sent.size(); ++i) {
-                EXPECT_EQ(lazy.ctx.sent[i].real, every.ctx.sent[i].real) << where << ", PCF " << i;
-                EXPECT_EQ(lazy.ctx.sent[i].fields.type, every.ctx.sent[i].fields.type) << where << ", PCF " << i;
-                EXPECT_EQ(lazy.ctx.sent[i].fields.membership_new, every.ctx.sent[i].fields.membership_new) << where;
-                EXPECT_EQ(lazy.ctx.sent[i].fields.integration_cycle, every.ctx.sent[i].fields.integration_cycle) << where;
-            }
+            expect_same_history(lazy.ctx, every.ctx, where);
             EXPECT_EQ(lazy.sm.stats().restarts, every.sm.stats().restarts) << where;
-            restarts += lazy.sm.stats().restarts;
+            tally.add(lazy.ctx, every.ctx, lazy.sm.stats().restarts);
             // In a cycle without async membership the rotation does not run.
             EXPECT_LT(lazy.ctx.timers_fired + 150, every.ctx.timers_fired) << where;
-            saved += every.ctx.timers_fired - lazy.ctx.timers_fired;
         }
     }
-    EXPECT_GT(restarts, 8u);
-    EXPECT_GT(steps_back, 100u);
-    std::printf("lazy rotation: %llu timer events fewer in 8 x 400 cycles, %llu restarts, %llu steps back\n",
-                static_cast<unsigned long long>(saved), static_cast<unsigned long long>(restarts),
-                static_cast<unsigned long long>(steps_back));
+    EXPECT_GT(tally.restarts, 8u);
+    EXPECT_GT(tally.steps_back, 100u);
+    tally.print("lazy rotation, 8 x 400 cycles");
 }
 
 // Where the rotation shares its pit with another cycle event, or a PCF may take a cycle or
