@@ -295,20 +295,8 @@ struct sm_role::rules {
     };
 };
 
-namespace {
-// The lazy rotation only where it is the same as one armed every cycle (async_events says when).
-async_events arming_for(const sync_params& p, async_events wanted) {
-    const ps_t rotate_pit = p.int_cycle_duration - p.acceptance_window;
-    const bool alone = p.sm_dispatch_pit != rotate_pit && p.smc_sync_eval_pit != rotate_pit &&
-                       p.smc_clock_corr_pit != rotate_pit;
-    return wanted == async_events::lazy_rotation && !(alone && p.max_transmission_delay < p.int_cycle_duration)
-               ? async_events::every_cycle
-               : wanted;
-}
-} // namespace
-
 sm_role::sm_role(const sync_params& p, sync_context& ctx, std::uint32_t own_bit_index, async_events arming)
-    : p_(p), ctx_(ctx), own_bit_(own_bit_index), rounds_(p, ctx, arming_for(p, arming)) {
+    : p_(p), ctx_(ctx), own_bit_(own_bit_index), rounds_(p, ctx, arming) {
     // pcf_membership_new has 32 bits, one per SM (as6802.md §3.8).
     if (own_bit_index >= 32)
         throw std::invalid_argument("sm_role: bit index " + std::to_string(own_bit_index) + " >= 32");

@@ -113,8 +113,19 @@ bool clique_guard(std::string& why, std::uint32_t async_popcount, const char* th
 
 // ---- smc_rounds ----
 
+namespace {
+// lazy_rotation where it is the same as every_cycle (async_events says when), else every_cycle.
+async_events effective(async_events wanted, const sync_params& p) {
+    if (wanted != async_events::lazy_rotation) return wanted;
+    const ps_t rotate_pit = p.int_cycle_duration - p.acceptance_window;
+    const bool alone = p.sm_dispatch_pit != rotate_pit && p.smc_sync_eval_pit != rotate_pit &&
+                       p.smc_clock_corr_pit != rotate_pit;
+    return alone && p.max_transmission_delay < p.int_cycle_duration ? wanted : async_events::every_cycle;
+}
+} // namespace
+
 smc_rounds::smc_rounds(const sync_params& p, sync_context& ctx, async_events arming)
-    : p_(p), ctx_(ctx), arming_(arming), cycle_(p.int_cycle_duration) {}
+    : p_(p), ctx_(ctx), arming_(effective(arming, p)), cycle_(p.int_cycle_duration) {}
 
 ps_t smc_rounds::correct_clock() {
     const bool any = !round_.empty();

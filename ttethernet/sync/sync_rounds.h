@@ -121,7 +121,8 @@ enum class async_events : std::uint8_t {
     // same as every_cycle when no other cycle event shares the rotation's pit and a PCF is
     // permanent within a cycle of its reception (max_transmission_delay < int_cycle_duration:
     // then a rotation armed a cycle early runs before a PCF permanent at its pit anyway), and
-    // the role steps its clock only through correct_clock() while the cycles run.
+    // the role steps its clock only through correct_clock() while the cycles run. Where the
+    // first two do not hold, smc_rounds arms the rotation every_cycle instead.
     lazy_rotation,
     // Ranked timers (before every other action due at the same local time), every cycle:
     // the reference the lazy arming below must reproduce exactly (tests compare the two).
