@@ -121,7 +121,15 @@ void tte_device::set_pcf_fault(bool active, bool replace_membership, std::uint32
     p.act.index = index;
     p.act.frame = std::move(frame);
     p.act.arg = arg;
-    push_entry(local_time, seq, slot, kind);
+    if (root_served_) {
+        // The first action made while the root's action is served takes the root's place:
+        // one sift down instead of a removal of the root now and an insertion. The heap holds
+        // the same keys either way, and (local, seq) orders them totally.
+        root_served_ = false;
+        sink_entry(local_time, seq, slot, kind);
+    } else {
+        push_entry(local_time, seq, slot, kind);
+    }
     if (armed_local_ < 0 || local_time < armed_local_) arm_actions();
 }
 
@@ -157,31 +165,32 @@ void tte_device::push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, s
     place_entry(i, local, seq, slot, kind);
 }
 
-std::uint32_t tte_device::pop_entry() {
-    const std::uint32_t slot = heap_.front().slot;
-    const std::size_t n = heap_.size() - 1;   // entries left
-    if (n > 0) {
-        // The last entry goes down from the root along the earlier children.
-        const ps_t local = heap_[n].local;
-        const std::uint64_t seq = heap_[n].seq;
-        const std::uint32_t last_slot = heap_[n].slot;
-        const std::uint32_t last_kind = heap_[n].kind;
-        std::size_t i = 0;
-        for (std::size_t child = 1; child < n; child = 2 * i + 1) {
-            if (child + 1 < n && before(heap_[child + 1].local, heap_[child + 1].seq, heap_[child].local, heap_[child].seq))
-                ++child;
-            const entry& c = heap_[child];
-            if (before(local, seq, c.local, c.seq)) break;
-            heap_[i] = c;
-            i = child;
-        }
-        place_entry(i, local, seq, last_slot, last_kind);
+void tte_device::sink_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind) {
+    // From the root down along the earlier children.
+    const std::size_t n = heap_.size();
+    std::size_t i = 0;
+    for (std::size_t child = 1; child < n; child = 2 * i + 1) {
+        if (child + 1 < n && before(heap_[child + 1].local, heap_[child + 1].seq, heap_[child].local, heap_[child].seq))
+            ++child;
+        const entry& c = heap_[child];
+        if (before(local, seq, c.local, c.seq)) break;
+        heap_[i] = c;
+        i = child;
     }
+    place_entry(i, local, seq, slot, kind);
+}
+
+void tte_device::settle_root() {
+    if (!root_served_) return;
+    root_served_ = false;
+    // No action took the served root's place: the last entry does.
+    const entry last = heap_[heap_.size() - 1];
     heap_.pop_back();
-    return slot;
+    if (!heap_.empty()) sink_entry(last.local, last.seq, last.slot, last.kind);
 }
 
 void tte_device::arm_actions() {
+    settle_root();
     if (heap_.empty()) {
         armed_local_ = -1;
         return;
@@ -218,14 +227,19 @@ void tte_device::serve_actions() {
             exact = true;
             if (local > local_now) break;
         }
-        const std::uint32_t slot = pop_entry();
+        // The root's entry stays while its action runs (root_served_): most actions make
+        // the next one of their kind, which then takes its place (at_local_in_order).
+        const std::uint32_t slot = heap_.front().slot;
+        root_served_ = true;
         // Moved out before it runs: the action may schedule others, which reuse slots.
         pending p = std::move(slots_[slot]);
         slots_[slot].act.index = free_slot_;
         free_slot_ = slot;
-        if (p.epoch != epoch_ || !powered_) continue;
-        if (p.act.kind >= first_base_kind) on_base_action(local, p.act);
-        else on_action(local, p.act);
+        if (p.epoch == epoch_ && powered_) {
+            if (p.act.kind >= first_base_kind) on_base_action(local, p.act);
+            else on_action(local, p.act);
+        }
+        settle_root();
     }
     arm_actions();
 }
@@ -345,6 +359,7 @@ void tte_device::step_clock(ps_t delta, const char* why) {
     // Permanence is a real-time delay after reception (as6802.md §3.3): PCFs waiting to
     // become permanent keep their instant, so their local pits move with the step. (Role
     // timers stay at their local times: they are positions in the integration cycle.)
+    settle_root();   // (an action stepping the clock: the heap without the served entry)
     bool moved = false;
     for (entry& e : heap_)
         if (e.kind == pcf_permanent) {   // (the heap's own copy: the slots stay out of the cache)

@@ -164,7 +164,10 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     void serve_actions();
     void push_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
     void place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
-    std::uint32_t pop_entry();   // the earliest entry's slot
+    // Put an entry in at the root (whose entry has gone) and sift it down to its place.
+    void sink_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind);
+    // The root's action has been served and no new action took its place: remove the root.
+    void settle_root();
     void arm_actions();
     void on_base_action(ps_t local_time, action& a);
     void start_of_simulation() override;
@@ -195,6 +198,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     // a separate vector of free indices was one more cache line per action.
     static constexpr std::uint32_t no_slot = ~std::uint32_t{0};
     std::uint32_t free_slot_ = no_slot;
+    bool root_served_ = false;   // the root's action runs: its entry is spent (serve_actions)
     std::uint64_t seq_ = timer_ranks;   // 0 .. timer_ranks - 1: ranked timers (set_ranked_timer)
     std::uint64_t epoch_ = 0;
     timer action_due_;

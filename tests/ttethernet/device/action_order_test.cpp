@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <memory>
 #include <numeric>
 
+#include "ttethernet/core/random.h"
 #include "ttethernet/endsystem/end_system.h"
 #include "ttethernet/link/link.h"
 
@@ -120,6 +122,69 @@ TEST(action_order, served_actions_give_their_slots_to_the_next_ones) {
     role_bench b(&make_periodic_role, 100 * ps_per_ms);
     ASSERT_EQ(g_role->fired.size(), 100u * timers);   // at 100 us .. 140 us + k ms, k = 0 .. 99
     EXPECT_EQ(b.es.action_slots(), timers);
+}
+
+// Actions made while another is served (none, one or several, due at once or later, some
+// replacing a pending timer, some after a step of the clock) keep the order of local time,
+// then of scheduling: checked at every firing against a model of the pending timers. (The
+// first action made while one is served takes the served entry's place in the heap.)
+struct random_role : ordering_role {
+    static constexpr std::uint32_t ids = 16, firings = 3000;
+    random_stream rng{7, "action_order"};
+    std::map<std::uint32_t, std::pair<ps_t, std::uint64_t>> model;   // id -> (local due, scheduling order)
+    std::uint64_t order = 0;
+    std::uint32_t out_of_order = 0, none_made = 0, several_made = 0, at_once = 0, replaced = 0, steps = 0;
+    using ordering_role::ordering_role;
+    void arm(std::uint32_t id, ps_t at) {
+        if (model.count(id)) ++replaced;
+        model[id] = {at, order++};
+        ctx.set_timer(id, at);
+    }
+    void power_on() override {
+        for (std::uint32_t i = 0; i < ids; ++i) arm(i, 100 * us + rng.uniform(0, 100) * us);
+    }
+    void on_timer(std::uint32_t id) override {
+        ordering_role::on_timer(id);
+        auto first = std::min_element(model.begin(), model.end(),
+                                      [](const auto& a, const auto& b) { return a.second < b.second; });
+        if (first == model.end() || first->first != id || ctx.local_now() < first->second.first) ++out_of_order;
+        model.erase(id);
+        if (fired.size() >= firings) return;
+        if (rng.uniform(0, 7) == 0) {
+            ctx.step_clock(rng.uniform(-20, 20) * us, "test");
+            ++steps;
+        }
+        // None, one or several; at least one while few are pending, so that the run goes on.
+        const auto made = std::max<std::int64_t>(rng.uniform(0, 3), model.size() < 4 ? 1 : 0);
+        if (made == 0) ++none_made;
+        if (made > 1) ++several_made;
+        for (std::int64_t k = 0; k < made; ++k) {
+            const auto next = static_cast<std::uint32_t>(rng.uniform(0, ids - 1));
+            const auto how = rng.uniform(0, 2);
+            if (how == 0) ++at_once;
+            const ps_t delay = how == 0 ? 0 : how == 1 ? rng.uniform(0, 3) * 10 * us : rng.uniform(1, 300'000) * ps_per_ns;
+            arm(next, ctx.local_now() + delay);
+        }
+    }
+};
+std::unique_ptr<sync_role> make_random_role(const sync_params&, sync_context& ctx, std::uint32_t) {
+    auto r = std::make_unique<random_role>(ctx);
+    g_role = r.get();
+    return r;
+}
+
+TEST(action_order, actions_made_while_one_is_served_keep_the_order) {
+    role_bench b(&make_random_role, 100 * ps_per_ms);
+    const auto& r = static_cast<const random_role&>(*g_role);
+    EXPECT_GE(r.fired.size(), random_role::firings);
+    EXPECT_TRUE(r.model.empty());   // every timer it armed fired
+    EXPECT_EQ(r.out_of_order, 0u);
+    // What the run covered.
+    EXPECT_GT(r.none_made, 300u);
+    EXPECT_GT(r.several_made, 300u);
+    EXPECT_GT(r.at_once, 300u);
+    EXPECT_GT(r.replaced, 100u);
+    EXPECT_GT(r.steps, 100u);
 }
 
 } // namespace
