@@ -463,4 +463,12 @@ ps_t network_top::longest_frame_time() const {
     return slowest == 0 ? 0 : frame_wire_time(max_frame_bytes, slowest);
 }
 
+ps_t network_top::longest_frame_time(std::uint16_t device, std::optional<std::uint16_t> port) const {
+    std::uint64_t slowest = 0;
+    const auto& ports = names_.devices.at(device).ports;
+    for (std::size_t p = 0; p < ports.size(); ++p)
+        if ((!port || p == *port) && (slowest == 0 || ports[p].rate_bps < slowest)) slowest = ports[p].rate_bps;
+    return slowest == 0 ? 0 : frame_wire_time(max_frame_bytes, slowest);
+}
+
 } // namespace tte::cosim

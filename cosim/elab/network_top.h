@@ -4,6 +4,7 @@
 // their ports and the links, and configures every schedule, window, policer and shaper
 // from the scenario and its TT plan. Models never read the scenario themselves.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <systemc>
@@ -38,6 +39,11 @@ class network_top : public sc_core::sc_module {
     std::uint64_t frame_hops() const;
     // Longest frame wire time on the slowest link (pcap reorder horizon).
     ps_t longest_frame_time() const;
+    // The same over the ports of one device, or one of its ports: the reorder horizon of a
+    // capture there (a reception is reported at its last bit, at most this long after its
+    // first). A capture of a fast switch then holds a tenth of the records a network-wide
+    // horizon kept pending.
+    ps_t longest_frame_time(std::uint16_t device, std::optional<std::uint16_t> port) const;
     const frame_pool& pool() const { return pool_; }
     // The derived synchronisation parameters (valid when the scenario has network.sync).
     const sync_params& sync() const { return sync_; }

@@ -66,7 +66,7 @@ simulation::simulation(const scenario& s, const run_options& options) : scenario
             }
             pcaps_.push_back(std::make_unique<traces::pcap_capture>(options_.out_dir + "/" + point + ".pcap",
                                                                     top_->names(), static_cast<std::uint16_t>(d),
-                                                                    port, top_->longest_frame_time(),
+                                                                    port, top_->longest_frame_time(static_cast<std::uint16_t>(d), port),
                                                                     s.traces.snaplen,
                                                                     traces::pcap_capture::buffer_bytes_for(s.traces.pcap.size())));
             top_->attach(pcaps_.back().get(), static_cast<std::uint16_t>(d));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "cosim/elab/simulation.h"
 #include "cosim/scenario/loader.h"
@@ -64,6 +65,41 @@ TEST(observers, a_device_scoped_observer_sees_only_its_device) {
     for (const auto& t : b.rec.transmits) of_switch += t.at.device == s;
     EXPECT_EQ(at_switch.transmits.size(), of_switch);
     EXPECT_EQ(b.top().frame_hops(), b.rec.transmits.size());
+}
+
+// A capture's reorder horizon is the longest frame's wire time on the slowest port it
+// captures (a reception is reported at its last bit): a switch with only gigabit links holds
+// a tenth of what the network's slowest link would make it hold. By hand: 1518 B plus 8 B of
+// preamble and SFD are 12,208 bits, 122.08 us at 100 Mbit/s and 12.208 us at 1 Gbit/s.
+TEST(observers, a_capture_waits_for_the_slowest_frame_of_its_own_ports) {
+    bench b(R"(
+name: rates
+duration: 1 ms
+network:
+  devices:
+    - { name: a, kind: end_system }
+    - { name: s1, kind: switch }
+    - { name: s2, kind: switch }
+    - { name: b, kind: end_system }
+  links:
+    - { ends: [a, s1], length: 10 m }
+    - { ends: [s1, s2], length: 10 m, rate: 1 Gbit/s }
+    - { ends: [s2, b], length: 10 m, rate: 1 Gbit/s }
+)");
+    const auto dev = [&](const char* n) { return static_cast<std::uint16_t>(b.device(n)); };
+    const auto port_to = [&](const char* d, const char* peer) {
+        const auto& ports = b.top().names().devices[dev(d)].ports;
+        for (std::size_t p = 0; p < ports.size(); ++p)
+            if (ports[p].peer == peer) return std::optional<std::uint16_t>(static_cast<std::uint16_t>(p));
+        return std::optional<std::uint16_t>();
+    };
+    constexpr ps_t slow = 122'080 * ps_per_ns, fast = 12'208 * ps_per_ns;
+    EXPECT_EQ(b.top().longest_frame_time(), slow);
+    EXPECT_EQ(b.top().longest_frame_time(dev("a"), std::nullopt), slow);
+    EXPECT_EQ(b.top().longest_frame_time(dev("s1"), std::nullopt), slow);
+    EXPECT_EQ(b.top().longest_frame_time(dev("s1"), port_to("s1", "s2")), fast);
+    EXPECT_EQ(b.top().longest_frame_time(dev("s2"), std::nullopt), fast);
+    EXPECT_EQ(b.top().longest_frame_time(dev("b"), port_to("b", "s2")), fast);
 }
 
 } // namespace
