@@ -676,5 +676,47 @@ TEST(pcap_capture, a_frame_changed_in_place_is_encoded_again) {
     for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].bytes, snapped[i].bytes) << i;
 }
 
+// The encoding cache keeps every encoding while a frame's records come close together, and
+// only a few while they do not (a large network: its slots are taken before a frame comes
+// again). Either way each record is the frame's bytes as they are at that record: 200 frames
+// in turn, each changed in place every round (no two records of a frame hit), then the same
+// frames each captured twice in a row (every second record could hit), then in turn again.
+TEST(pcap_capture, records_are_right_whether_the_encoding_cache_keeps_encodings_or_not) {
+    frame_pool pool;
+    const std::string dir = test::scratch_dir("pcap_writer_cache_modes");
+    std::vector<frame_ref> frames;
+    for (std::uint16_t i = 0; i < 200; ++i)
+        frames.push_back(test::critical_frame(pool, traffic_class::rc, static_cast<std::uint16_t>(0x100 + i),
+                                              static_cast<std::uint16_t>(64 + i % 60), i));
+    std::vector<expected_record> expected;
+    {
+        pcap_capture cap(dir + "/modes.pcap", names, sw0, std::nullopt, horizon);
+        ps_t t = 0;
+        auto record = [&](frame& f, std::uint16_t port) {
+            t += ps_per_us;
+            cap.on_transmit({sw0, port}, f, t, t + wire(f));
+            expected.push_back({t, bytes_of(f)});
+        };
+        for (int round = 0; round < 60; ++round)   // 12,000 records in turn: nearly no hits
+            for (auto& f : frames) {
+                record(*f, 0);
+                f->seq += 1;
+            }
+        for (int round = 0; round < 60; ++round)   // 24,000 records, every second one the same as the one before
+            for (auto& f : frames) {
+                record(*f, 0);
+                record(*f, 1);
+                f->seq += 1;
+            }
+        for (int round = 0; round < 60; ++round)
+            for (auto& f : frames) {
+                record(*f, 0);
+                f->data[0] = static_cast<std::uint8_t>(round);
+                f->data_len = 1;
+            }
+    }
+    expect_file(dir + "/modes.pcap", expected);
+}
+
 } // namespace
 } // namespace tte
