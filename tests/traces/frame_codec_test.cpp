@@ -43,14 +43,15 @@ std::uint32_t bitwise_crc32(const std::uint8_t* p, std::size_t n) {
     return ~c;
 }
 
-// The table-driven CRC (eight bytes per step) against the bit-serial definition, for every
-// length up to 64 and every alignment of the start.
-TEST(crc32, table_driven_equals_the_bitwise_definition) {
+// The CRC (eight bytes per table step below 16 bytes and for the first n mod 16, else by
+// carry-less multiplication where the processor has it) against the bit-serial definition,
+// for every length up to 200 and every alignment of the start.
+TEST(crc32, equals_the_bitwise_definition_at_every_length_and_alignment) {
     std::vector<std::uint8_t> data(1600);
     std::uint32_t x = 12345;
     for (auto& b : data) b = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 16);
-    for (std::size_t start = 0; start < 8; ++start)
-        for (std::size_t n = 0; n <= 64; ++n)
+    for (std::size_t start = 0; start < 16; ++start)
+        for (std::size_t n = 0; n <= 200; ++n)
             ASSERT_EQ(crc32_ieee(data.data() + start, n), bitwise_crc32(data.data() + start, n)) << start << " " << n;
     EXPECT_EQ(crc32_ieee(data.data() + 3, 1514), bitwise_crc32(data.data() + 3, 1514));
 }

@@ -4,6 +4,10 @@
 #include <array>
 #include <cstring>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace tte {
 namespace {
 
@@ -50,7 +54,7 @@ std::uint32_t multiply_mod_crc(std::uint32_t a, std::uint32_t b) {
 }
 
 // The register after `n` more bytes, slice by 8 (see crc_table).
-std::uint32_t crc_feed(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
+std::uint32_t crc_feed_tables(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
     for (; n >= 8; n -= 8, p += 8) {
         c ^= std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
         c = crc_table[7][c & 0xff] ^ crc_table[6][(c >> 8) & 0xff] ^ crc_table[5][(c >> 16) & 0xff] ^
@@ -58,6 +62,59 @@ std::uint32_t crc_feed(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
     }
     for (; n > 0; --n, ++p) c = crc_table[0][(c ^ *p) & 0xff] ^ (c >> 8);
     return c;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same by carry-less multiplication (PCLMULQDQ; Intel, "Fast CRC Computation for Generic
+// Polynomials Using PCLMULQDQ", 2009, in its bit-reflected form): 16 bytes at a time are
+// folded into a 128-bit remainder with two products, which is then reduced to 32 bits (a
+// fold to 64 bits, one to 32, a Barrett reduction). With every port of a thousand end
+// systems captured, the 8 KiB of tables were out of the cache at every record. The
+// constants are x^k mod P for the fold distances (reflected, shifted one bit) and the
+// Barrett pair (P and floor(x^64 / P), reflected). The first n mod 16 bytes go through the
+// tables, so that the rest is whole blocks.
+constexpr std::uint64_t fold_128_low = 0x1751997d0;    // x^(128+32) mod P
+constexpr std::uint64_t fold_128_high = 0x0ccaa009e;   // x^(128-32) mod P
+constexpr std::uint64_t fold_32 = 0x163cd6124;          // x^64 mod P
+constexpr std::uint64_t barrett_p = 0x1db710641;        // P
+constexpr std::uint64_t barrett_u = 0x1f7011641;        // floor(x^64 / P)
+
+__attribute__((target("pclmul"))) std::uint32_t crc_feed_clmul(std::uint32_t c, const std::uint8_t* p,
+                                                                 std::size_t n) {
+    const std::size_t head = n % 16;
+    c = crc_feed_tables(c, p, head);
+    p += head;
+    n -= head;
+    __m128i x = _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), _mm_cvtsi32_si128(static_cast<int>(c)));
+    const __m128i fold = _mm_set_epi64x(fold_128_high, fold_128_low);
+    for (p += 16, n -= 16; n > 0; p += 16, n -= 16) {
+        const __m128i low = _mm_clmulepi64_si128(x, fold, 0x00);
+        const __m128i high = _mm_clmulepi64_si128(x, fold, 0x11);
+        x = _mm_xor_si128(_mm_xor_si128(low, high), _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+    }
+    // 128 -> 64 bits (this also appends the 32 zero bits the CRC's definition has).
+    x = _mm_xor_si128(_mm_srli_si128(x, 8), _mm_clmulepi64_si128(fold, x, 0x01));
+    // 64 -> 32 bits.
+    const __m128i low32 = _mm_set_epi32(0, 0, 0, -1);
+    x = _mm_xor_si128(_mm_srli_si128(x, 4),
+                      _mm_clmulepi64_si128(_mm_and_si128(x, low32), _mm_set_epi64x(0, fold_32), 0x00));
+    // Barrett: the remainder of the 64-bit value by P.
+    const __m128i barrett = _mm_set_epi64x(barrett_u, barrett_p);
+    __m128i t = _mm_clmulepi64_si128(_mm_and_si128(x, low32), barrett, 0x10);
+    t = _mm_clmulepi64_si128(_mm_and_si128(t, low32), barrett, 0x00);
+    x = _mm_xor_si128(x, t);
+    return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_srli_si128(x, 4)));
+}
+
+// (__builtin_cpu_init: this may run before libgcc has looked at the processor.)
+const bool has_clmul = (__builtin_cpu_init(), __builtin_cpu_supports("pclmul"));
+#endif
+
+std::uint32_t crc_feed(std::uint32_t c, const std::uint8_t* p, std::size_t n) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (n >= 16 && has_clmul) return crc_feed_clmul(c, p, n);
+#endif
+    return crc_feed_tables(c, p, n);
 }
 
 #if __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
