@@ -233,6 +233,10 @@ void pcap_capture::add_record(port_id at, const frame& f, ps_t timestamp, bool i
     const auto n = static_cast<std::uint32_t>(record_header_bytes + caplen);
     const auto offset = static_cast<std::uint32_t>(out_used_);
     out_used_ += n;
+    // The lines the next record of this capture will write: with a thousand captures they are
+    // out of the cache by then, and each first store to one waited for the line to be read
+    // (most of what zeroing a record's bytes cost). Asked for now, the reads overlap the run.
+    for (std::size_t ahead = 0; ahead < 3 * 64; ahead += 64) __builtin_prefetch(out_.data() + out_used_ + ahead, 1);
     // The index entry is written field by field where it stays: built aside and copied in,
     // its 16-byte loads waited for the narrower stores that had just written it (a store-
     // forwarding stall, a quarter of the record's time in perf).
