@@ -34,9 +34,8 @@ class encoding_cache {
     // encode_frame_prefix(f, out, limit): the same bytes, the same result.
     std::size_t encode(const frame& f, std::uint8_t* out, std::size_t limit) {
         slot& s = slots_[(reinterpret_cast<std::uintptr_t>(&f) / alignof(frame)) % slots_.size()];
-        count_lookup();
         if (s.valid && s.limit == limit && same_wire_bytes(s.fields, f)) {
-            ++hits_;
+            ++hits_;   // (counted, not judged: a hit is the common case where the cache pays)
             // Most records are short or snapped: one fixed-size copy (inlined, a few vector
             // moves) instead of a library call; out has room for a whole frame anyway.
             if (s.written <= short_copy)
@@ -46,6 +45,7 @@ class encoding_cache {
             return s.length;
         }
         const std::size_t length = encode_frame_prefix(f, out, limit);
+        count_miss();
         if (keep_every_ > 1 && ++misses_ % keep_every_ != 0) return length;   // not kept (see count_lookup)
         s.length = length;
         // What a record keeps of it: the limit (a snap length), or the whole frame.
@@ -62,15 +62,15 @@ class encoding_cache {
     // which pays only where a frame's records come close together (in star.yaml three in four
     // records hit). With a thousand captures a frame's next record comes thousands of records
     // later, after its slot was taken (2 % hits at 1024 end systems), and the copies were
-    // cache misses of their own. So every `window` look-ups the cache estimates what share
-    // would hit if it kept every encoding; below one in eight it keeps only every 16th (enough
+    // cache misses of their own. So after at least `window` look-ups (judged at a miss) the
+    // cache estimates what share would hit if it kept every encoding; below one in eight it keeps only every 16th (enough
     // to see the share rise again), else all. Which records hit never changes their bytes.
     static constexpr std::uint32_t window = 4096, sparse_every = 16;
-    void count_lookup() {
-        if (++lookups_ < window) return;
-        const std::uint64_t estimated_hits = std::uint64_t{hits_} * keep_every_;
-        keep_every_ = estimated_hits * 8 < window ? sparse_every : 1;
-        lookups_ = hits_ = 0;
+    void count_miss() {
+        if (++misses_in_window_ + hits_ < window) return;
+        const std::uint64_t estimated_hits = hits_ * keep_every_;
+        keep_every_ = estimated_hits * 8 < misses_in_window_ + hits_ ? sparse_every : 1;
+        misses_in_window_ = hits_ = 0;
     }
     static constexpr std::size_t short_copy = 128;
     struct slot {
@@ -82,7 +82,8 @@ class encoding_cache {
         std::array<std::uint8_t, max_frame_bytes> bytes{};
     };
     std::array<slot, 64> slots_{};
-    std::uint32_t lookups_ = 0, hits_ = 0, misses_ = 0;
+    std::uint64_t misses_in_window_ = 0, hits_ = 0;
+    std::uint32_t misses_ = 0;
     std::uint32_t keep_every_ = 1;
 };
 
