@@ -37,8 +37,10 @@ struct ordering_role : sync_role {
 };
 
 ordering_role* g_role = nullptr;
-std::unique_ptr<sync_role> make_ordering_role(const sync_params&, sync_context& ctx, std::uint32_t) {
-    auto r = std::make_unique<ordering_role>(ctx);
+// The role factory of a bench: builds a Role and remembers it in g_role.
+template <class Role>
+std::unique_ptr<sync_role> make_role(const sync_params&, sync_context& ctx, std::uint32_t) {
+    auto r = std::make_unique<Role>(ctx);
     g_role = r.get();
     return r;
 }
@@ -59,7 +61,7 @@ struct role_bench {
 };
 
 TEST(action_order, by_local_time_then_by_scheduling_order) {
-    role_bench b(&make_ordering_role, ps_per_ms);
+    role_bench b(&make_role<ordering_role>, ps_per_ms);
 
     std::vector<std::uint32_t> order(timers);
     std::iota(order.begin(), order.end(), 0u);
@@ -85,14 +87,9 @@ struct ranked_role : ordering_role {
         for (std::uint32_t i = 20; i < timers; ++i) ctx.set_ranked_timer(i, 100 * us + (i - 20) / 2 * 10 * us, 23 - i);
     }
 };
-std::unique_ptr<sync_role> make_ranked_role(const sync_params&, sync_context& ctx, std::uint32_t) {
-    auto r = std::make_unique<ranked_role>(ctx);
-    g_role = r.get();
-    return r;
-}
 
 TEST(action_order, ranked_timers_come_first_at_their_instant_by_rank) {
-    role_bench b(&make_ranked_role, ps_per_ms);
+    role_bench b(&make_role<ranked_role>, ps_per_ms);
     // By hand: 100 us: ranked 21 (rank 2), 20 (rank 3), then 0, 5, 10, 15 in scheduling
     // order; 110 us: 23 (rank 0), 22 (rank 1), then 3, 8, 13, 18; 120 us: 1, 6, 11, 16;
     // 130 us: 4, 9, 14, 19; 140 us: 2, 7, 12, 17.
@@ -110,16 +107,11 @@ struct periodic_role : ordering_role {
         ctx.set_timer(id, ctx.local_now() + ps_per_ms);
     }
 };
-std::unique_ptr<sync_role> make_periodic_role(const sync_params&, sync_context& ctx, std::uint32_t) {
-    auto r = std::make_unique<periodic_role>(ctx);
-    g_role = r.get();
-    return r;
-}
 
 // A served action's slot is taken again by the next one: 24 timers firing 100 times each
 // use 24 slots (one per pending action), not 2,400.
 TEST(action_order, served_actions_give_their_slots_to_the_next_ones) {
-    role_bench b(&make_periodic_role, 100 * ps_per_ms);
+    role_bench b(&make_role<periodic_role>, 100 * ps_per_ms);
     ASSERT_EQ(g_role->fired.size(), 100u * timers);   // at 100 us .. 140 us + k ms, k = 0 .. 99
     EXPECT_EQ(b.es.action_slots(), timers);
 }
@@ -167,14 +159,9 @@ struct random_role : ordering_role {
         }
     }
 };
-std::unique_ptr<sync_role> make_random_role(const sync_params&, sync_context& ctx, std::uint32_t) {
-    auto r = std::make_unique<random_role>(ctx);
-    g_role = r.get();
-    return r;
-}
 
 TEST(action_order, actions_made_while_one_is_served_keep_the_order) {
-    role_bench b(&make_random_role, 100 * ps_per_ms);
+    role_bench b(&make_role<random_role>, 100 * ps_per_ms);
     const auto& r = static_cast<const random_role&>(*g_role);
     EXPECT_GE(r.fired.size(), random_role::firings);
     EXPECT_TRUE(r.model.empty());   // every timer it armed fired
