@@ -46,7 +46,7 @@ class encoding_cache {
         }
         const std::size_t length = encode_frame_prefix(f, out, limit);
         count_miss();
-        if (keep_every_ > 1 && ++misses_ % keep_every_ != 0) return length;   // not kept (see count_lookup)
+        if (keep_every_ > 1 && ++misses_ % keep_every_ != 0) return length;   // not kept (see count_miss)
         s.length = length;
         // What a record keeps of it: the limit (a snap length), or the whole frame.
         s.written = std::min<std::size_t>(s.length, limit);
@@ -63,8 +63,9 @@ class encoding_cache {
     // records hit). With a thousand captures a frame's next record comes thousands of records
     // later, after its slot was taken (2 % hits at 1024 end systems), and the copies were
     // cache misses of their own. So after at least `window` look-ups (judged at a miss) the
-    // cache estimates what share would hit if it kept every encoding; below one in eight it keeps only every 16th (enough
-    // to see the share rise again), else all. Which records hit never changes their bytes.
+    // cache estimates what share would hit if it kept every encoding; below one in eight it
+    // keeps only every 16th (enough to see the share rise again), else all. Which records hit
+    // never changes their bytes.
     static constexpr std::uint32_t window = 4096, sparse_every = 16;
     void count_miss() {
         if (++misses_in_window_ + hits_ < window) return;

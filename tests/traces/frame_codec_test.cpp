@@ -51,9 +51,14 @@ TEST(crc32, equals_the_bitwise_definition_at_every_length_and_alignment) {
     std::uint32_t x = 12345;
     for (auto& b : data) b = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 16);
     for (std::size_t start = 0; start < 16; ++start)
-        for (std::size_t n = 0; n <= 200; ++n)
+        for (std::size_t n = 0; n <= 200; ++n) {
             ASSERT_EQ(crc32_ieee(data.data() + start, n), bitwise_crc32(data.data() + start, n)) << start << " " << n;
+            // The tables alone (a processor without carry-less multiplication) too.
+            ASSERT_EQ(crc32_ieee_by_tables(data.data() + start, n), bitwise_crc32(data.data() + start, n))
+                << start << " " << n;
+        }
     EXPECT_EQ(crc32_ieee(data.data() + 3, 1514), bitwise_crc32(data.data() + 3, 1514));
+    EXPECT_EQ(crc32_ieee_by_tables(data.data() + 3, 1514), bitwise_crc32(data.data() + 3, 1514));
 }
 
 // The CRC of a buffer that ends in zeros, a long run of them taken as one product by

@@ -147,6 +147,9 @@ std::uint64_t get64(const std::uint8_t* p) {
 } // namespace
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n) { return crc_feed(0xffffffffu, data, n) ^ 0xffffffffu; }
+std::uint32_t crc32_ieee_by_tables(const std::uint8_t* data, std::size_t n) {
+    return crc_feed_tables(0xffffffffu, data, n) ^ 0xffffffffu;
+}
 
 std::uint32_t crc32_ieee_zero_padded(const std::uint8_t* data, std::size_t content, std::size_t n) {
     // Below a few hundred zeros, eight bytes per table step are cheaper than the 32 rounds

@@ -47,6 +47,8 @@ inline bool same_wire_bytes(const frame& a, const frame& b) {
 }
 
 std::uint32_t crc32_ieee(const std::uint8_t* data, std::size_t n);
+// The same by the tables alone: what a processor without PCLMULQDQ computes (for tests).
+std::uint32_t crc32_ieee_by_tables(const std::uint8_t* data, std::size_t n);
 // crc32_ieee(data, n) for data whose bytes from `content` on are all zero: a long run of
 // them costs one product instead of a step per eight bytes.
 std::uint32_t crc32_ieee_zero_padded(const std::uint8_t* data, std::size_t content, std::size_t n);
