@@ -455,14 +455,6 @@ std::uint64_t network_top::frame_hops() const {
     return n;
 }
 
-ps_t network_top::longest_frame_time() const {
-    std::uint64_t slowest = 0;
-    for (const auto& d : names_.devices)
-        for (const auto& p : d.ports)
-            if (slowest == 0 || p.rate_bps < slowest) slowest = p.rate_bps;
-    return slowest == 0 ? 0 : frame_wire_time(max_frame_bytes, slowest);
-}
-
 ps_t network_top::longest_frame_time(std::uint16_t device, std::optional<std::uint16_t> port) const {
     std::uint64_t slowest = 0;
     const auto& ports = names_.devices.at(device).ports;

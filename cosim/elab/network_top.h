@@ -37,12 +37,10 @@ class network_top : public sc_core::sc_module {
     std::uint64_t activations() const;
     // Frame-hops so far: frames started on any port (one frame crossing one link).
     std::uint64_t frame_hops() const;
-    // Longest frame wire time on the slowest link (pcap reorder horizon).
-    ps_t longest_frame_time() const;
-    // The same over the ports of one device, or one of its ports: the reorder horizon of a
-    // capture there (a reception is reported at its last bit, at most this long after its
-    // first). A capture of a fast switch then holds a tenth of the records a network-wide
-    // horizon kept pending.
+    // The longest frame's wire time on the slowest port of one device, or on one of its
+    // ports: the reorder horizon of a capture there (a reception is reported at its last bit,
+    // at most this long after its first). A capture of a switch with only fast links holds a
+    // tenth of the records that the network's slowest link as the horizon kept pending.
     ps_t longest_frame_time(std::uint16_t device, std::optional<std::uint16_t> port) const;
     const frame_pool& pool() const { return pool_; }
     // The derived synchronisation parameters (valid when the scenario has network.sync).

@@ -94,7 +94,6 @@ network:
         return std::optional<std::uint16_t>();
     };
     constexpr ps_t slow = 122'080 * ps_per_ns, fast = 12'208 * ps_per_ns;
-    EXPECT_EQ(b.top().longest_frame_time(), slow);
     EXPECT_EQ(b.top().longest_frame_time(dev("a"), std::nullopt), slow);
     EXPECT_EQ(b.top().longest_frame_time(dev("s1"), std::nullopt), slow);
     EXPECT_EQ(b.top().longest_frame_time(dev("s1"), port_to("s1", "s2")), fast);
