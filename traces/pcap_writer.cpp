@@ -46,7 +46,7 @@ class encoding_cache {
         }
         const std::size_t length = encode_frame_prefix(f, out, limit);
         count_miss();
-        if (keep_every_ > 1 && ++misses_ % keep_every_ != 0) return length;   // not kept (see count_miss)
+        if (keep_every_ > 1 && misses_in_window_ % keep_every_ != 0) return length;   // not kept (see count_miss)
         s.length = length;
         // What a record keeps of it: the limit (a snap length), or the whole frame.
         s.written = std::min<std::size_t>(s.length, limit);
@@ -84,7 +84,6 @@ class encoding_cache {
     };
     std::array<slot, 64> slots_{};
     std::uint64_t misses_in_window_ = 0, hits_ = 0;
-    std::uint32_t misses_ = 0;
     std::uint32_t keep_every_ = 1;
 };
 
