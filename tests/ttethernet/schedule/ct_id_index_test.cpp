@@ -19,6 +19,21 @@ TEST(ct_id_index, finds_each_entry_and_nothing_else) {
     for (std::uint16_t absent : {0, 2, 4, 6, 9, 999, 1001, 65534}) EXPECT_EQ(index.find(absent), -1) << absent;
 }
 
+// Every table size from 1 to 40 (the halving steps differ with the size), keys spaced so that
+// every gap below, between and above them is probed.
+TEST(ct_id_index, finds_every_entry_and_no_gap_at_every_table_size) {
+    for (std::uint16_t size = 1; size <= 40; ++size) {
+        std::vector<vl_entry> table;
+        for (std::uint16_t i = 0; i < size; ++i) table.push_back({static_cast<std::uint16_t>(5 + 3 * i), i});
+        const ct_id_index index(table, [](const vl_entry& e) { return e.id; });
+        for (std::uint16_t id = 0; id <= 5 + 3 * size; ++id) {
+            const int expected = id >= 5 && (id - 5) % 3 == 0 && (id - 5) / 3 < size ? (id - 5) / 3 : -1;
+            ASSERT_EQ(index.find(id), expected) << "size " << size << ", CT-ID " << id;
+        }
+        ASSERT_EQ(index.find(65535), -1) << "size " << size;
+    }
+}
+
 TEST(ct_id_index, an_empty_table_finds_nothing) {
     const ct_id_index none;
     EXPECT_EQ(none.find(0), -1);
