@@ -1,6 +1,7 @@
 #include "ttethernet/core/frame.h"
 
-#include <new>
+#include <cstring>
+#include <type_traits>
 
 namespace tte {
 
@@ -13,6 +14,11 @@ const char* to_string(traffic_class c) {
     }
     return "?";
 }
+
+namespace {
+static_assert(std::is_trivially_copyable_v<frame>, "frame_pool::acquire copies the blank frame's bytes");
+const frame blank_frame{};
+} // namespace
 
 frame_pool::~frame_pool() = default;
 
@@ -27,9 +33,11 @@ frame_ref frame_pool::acquire() {
     }
     frame* f = free_.back();
     free_.pop_back();
-    // Built in place: `*f = frame{}` builds a temporary on the stack and copies it in, and
-    // the copy's wide loads cannot be forwarded from the temporary's stores (a stall per frame).
-    f = new (f) frame{};
+    // A copy of the blank frame, whose bytes the compiler knows: twelve 16-byte stores.
+    // (`*f = frame{}` built a temporary on the stack whose stores the copy's wide loads had to
+    // wait for; `new (f) frame{}` zeroed the frame by `rep stos`, a microcoded loop with a
+    // start-up cost and a mispredicted exit per frame.)
+    std::memcpy(static_cast<void*>(f), &blank_frame, sizeof(frame));
     f->owner_ = this;
     ++live_;
     return frame_ref(f);

@@ -142,6 +142,11 @@ namespace {
 bool before(ps_t local, std::uint64_t seq, ps_t other_local, std::uint64_t other_seq) {
     return local != other_local ? local < other_local : seq < other_seq;
 }
+// before() of two entries without a branch (both comparisons made, combined bitwise).
+template <class Entry>
+std::size_t earlier(const Entry& a, const Entry& b) {
+    return static_cast<std::size_t>((a.local < b.local) | ((a.local == b.local) & (a.seq < b.seq)));
+}
 } // namespace
 
 void tte_device::place_entry(std::size_t i, ps_t local, std::uint64_t seq, std::uint32_t slot, std::uint32_t kind) {
@@ -170,8 +175,9 @@ void tte_device::sink_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, s
     const std::size_t n = heap_.size();
     std::size_t i = 0;
     for (std::size_t child = 1; child < n; child = 2 * i + 1) {
-        if (child + 1 < n && before(heap_[child + 1].local, heap_[child + 1].seq, heap_[child].local, heap_[child].seq))
-            ++child;
+        // The earlier of the two children by index arithmetic: which one it is is random,
+        // and a branch on it was mispredicted about every other level.
+        if (child + 1 < n) child += earlier(heap_[child + 1], heap_[child]);
         const entry& c = heap_[child];
         if (before(local, seq, c.local, c.seq)) break;
         heap_[i] = c;
