@@ -131,12 +131,20 @@ ps_t egress_port::free_until(ps_t now, ps_t& resume) {
     const ps_t cycle_start = local - local % cycle;
     const ps_t phase = local - cycle_start;
     const auto& slots = params_.tt_slots;
-    // First reservation that has not ended at `phase`.
-    auto it = std::upper_bound(slots.begin(), slots.end(), phase,
-                               [](ps_t p, const tt_reservation& r) { return p < r.start + r.length; });
+    // First reservation that has not ended at `phase` (the reservations do not overlap, so
+    // their ends are sorted too), by halving steps that depend on the count only: where
+    // `phase` falls is random from one search to the next, and a branch per step (as in
+    // std::upper_bound) was mispredicted about every other step.
+    const tt_reservation* it = slots.data();
+    for (std::size_t n = slots.size(); n > 1;) {
+        const std::size_t half = n / 2;
+        it += it[half].start + it[half].length <= phase ? half : 0;
+        n -= half;
+    }
+    it += it->start + it->length <= phase;
     ps_t next_start;
     ps_t next_end;
-    if (it == slots.end()) {
+    if (it == slots.data() + slots.size()) {
         next_start = cycle_start + cycle + slots.front().start;
         next_end = next_start + slots.front().length;
     } else {

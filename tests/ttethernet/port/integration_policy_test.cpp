@@ -6,6 +6,10 @@
 //   IFG: 12 B * 80 ns = 0.96 us.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "tests/support/bench.h"
 
 namespace tte {
@@ -121,6 +125,63 @@ TEST(integration_policy, preemption_aborts_be_and_sends_it_again_whole) {
         EXPECT_TRUE(resent) << "BE flow " << a.vl << " seq " << a.seq;
     }
     EXPECT_GT(be_utilisation(b, "sw"), 0.85);
+}
+
+// Several TT reservations per cycle at one port (the port finds the next one by a search over
+// them): five VLs whose gaps at the switch's port to b are 180.24, 114.24, 224.24, 244.24 and
+// 294.24 us (offsets 100, 286, 406, 636, 886 us; 5.76 us each). Under full BE load, every
+// idle time of the port must be a BE frame that would not have ended before the next TT
+// frame: a BE frame follows the frame before it one IFG later, and a TT frame comes at most
+// one BE slot (123.04 us) after the frame before it ended. A search that finds a later
+// reservation than the next lets BE run into a TT slot (the TT frame is late); one that finds
+// a reservation already over blocks BE in a gap where it fits.
+TEST(integration_policy, timely_block_finds_the_next_of_several_reservations) {
+    std::string text = loaded;
+    const std::string one_vl = "    - { id: 10, class: TT, from: a, to: [b], period: 1 ms, offset: 100 us, size: 64 B }\n";
+    const auto at = text.find(one_vl);
+    ASSERT_NE(at, std::string::npos);
+    const std::vector<ps_t> offsets = {100 * us, 286 * us, 406 * us, 636 * us, 886 * us};
+    std::string vls;
+    for (std::size_t i = 0; i < offsets.size(); ++i)
+        vls += "    - { id: " + std::to_string(10 + i) + ", class: TT, from: a, to: [b], period: 1 ms, offset: " +
+               std::to_string(offsets[i] / us) + " us, size: 64 B }\n";
+    text.replace(at, one_vl.size(), vls);
+    cosim::load_options o;
+    o.overrides = {{"network.policy", "timely_block"}, {"duration", "20 ms"}};
+    test::bench b(text.c_str(), o);
+    b.run();
+    const auto sw = static_cast<std::uint16_t>(b.device("sw"));
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+        const auto tx = b.rec.sent_by(sw, traffic_class::tt, static_cast<int>(10 + i));
+        ASSERT_EQ(tx.size(), 20u) << "VL " << 10 + i;
+        for (std::size_t k = 0; k < tx.size(); ++k)   // 5.76 + 0.1 + 8 us after the offset, never later
+            EXPECT_EQ(tx[k].first_bit, static_cast<ps_t>(k) * ps_per_ms + offsets[i] + 13'860 * ns) << "VL " << 10 + i;
+    }
+    // The switch's port to b (the one TT leaves by; BE to b, never learnt, is also flooded
+    // towards the other sender).
+    std::vector<test::recorder::tx> all = b.rec.sent_by(sw, traffic_class::tt);
+    const std::uint16_t to_b = all.front().at.port;
+    std::size_t be = 0;
+    for (const auto& t : b.rec.sent_by(sw, traffic_class::be))
+        if (t.at.port == to_b) {
+            all.push_back(t);
+            ++be;
+        }
+    std::sort(all.begin(), all.end(), [](const auto& x, const auto& y) { return x.first_bit < y.first_bit; });
+    ASSERT_GT(be, 60u);   // four or five per cycle
+    std::size_t tt_after_idle = 0;
+    for (std::size_t k = 1; k < all.size(); ++k) {
+        if (all[k - 1].first_bit < ps_per_ms) continue;   // the first BE frames are still on their way
+        const ps_t free_from = all[k - 1].last_bit + ifg;
+        if (all[k].cls == traffic_class::be) {
+            EXPECT_EQ(all[k].first_bit, free_from) << "BE frame " << all[k].seq << " waited though the port was free";
+        } else {
+            EXPECT_GE(all[k].first_bit, free_from);
+            EXPECT_LT(all[k].first_bit - free_from, max_be_slot) << "the port idled though a BE frame fit before TT";
+            tt_after_idle += all[k].first_bit > free_from;
+        }
+    }
+    EXPECT_GT(tt_after_idle, 50u);   // BE was blocked before most TT frames (the load is real)
 }
 
 } // namespace
