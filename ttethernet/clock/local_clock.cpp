@@ -17,7 +17,7 @@ ps_t local_clock::raw_local_at(ps_t sim) const {
     // in one product and one division by a constant (a multiplication).
     if (ps_t product; elapsed >= 0 && !__builtin_mul_overflow(elapsed, drift_ppb_, &product)) {
         ps_t frac = product / billion;
-        if (product < 0 && frac * billion != product) --frac;
+        frac -= (product < 0) & (frac * billion != product);   // (no branch: the sign is the drift's)
         return base_local_ + elapsed + frac;
     }
     if (drift_ppb_ <= -billion || drift_ppb_ >= billion) {

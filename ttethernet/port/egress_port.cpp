@@ -106,7 +106,8 @@ bool egress_port::enqueue_be(frame_ref f) {
 }
 
 bool egress_port::has_pending() const {
-    return !tt_q_.empty() || !pcf_q_.empty() || !be_q_.empty() || rc_waiting_count_ > 0;
+    // One test of all four (each alone was a branch, taken or not from frame to frame).
+    return (tt_q_.size() | pcf_q_.size() | be_q_.size() | rc_waiting_count_) != 0;
 }
 
 void egress_port::arm(ps_t at) { wake_.notify_at(at); }   // an earlier pending wake-up stays
