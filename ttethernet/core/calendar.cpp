@@ -214,12 +214,16 @@ void calendar::fire_head() {
     if (heap_.size() >= prefetch_min_entries) {
         const std::size_t next = earliest_child(0);
         const target& n = targets_[heap_[next].id];
-        // Every line the range touches (the range need not start a line).
+        // Every line the range touches (the range need not start a line), as a fixed number
+        // of prefetches, the last line repeated for a shorter range (a prefetch of a line
+        // already on its way costs an issue slot): the ranges of a network's timers differ
+        // (a link's 3 lines, a port's 5, a device's 7), and a loop over the lines ended with
+        // a mispredicted branch whenever the next timer was of another kind than the last.
         const auto hot = reinterpret_cast<std::uintptr_t>(n.owner) + n.hot_offset;
         const auto first = hot & ~std::uintptr_t{63};
-        const auto end = hot + n.hot_bytes;
-        if (n.hot_bytes != 0)
-            for (std::uintptr_t line = first; line < end; line += 64) __builtin_prefetch(reinterpret_cast<const void*>(line));
+        const std::uintptr_t span = n.hot_bytes == 0 ? 0 : ((hot + n.hot_bytes - 1) & ~std::uintptr_t{63}) - first;
+        for (std::uintptr_t k = 0; k < prefetched_lines; ++k)
+            __builtin_prefetch(reinterpret_cast<const void*>(first + std::min<std::uintptr_t>(64 * k, span)));
     }
     callbacks_[t.fn](t.owner);
     if (firing_ == id) {   // not re-armed or cancelled

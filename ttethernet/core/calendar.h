@@ -49,8 +49,8 @@ class calendar : public sc_core::sc_module {
     // `hot`: where the callback starts reading its owner (its per-event fields), for the
     // prefetch described at fire_head(); nullptr: none (also when it lies outside the
     // owner's first 64 KiB).
-    // `hot_bytes`: how many bytes from `hot` on, at most 1 KiB (a line of 64 bytes is
-    // prefetched per 64).
+    // `hot_bytes`: how many bytes from `hot` on (the first `prefetched_lines` lines they
+    // touch are prefetched).
     static constexpr std::uint32_t default_hot_bytes = 128;   // two lines
     std::uint32_t add_timer(void* owner, callback fn, const void* hot = nullptr,
                             std::uint32_t hot_bytes = default_hot_bytes);
@@ -102,6 +102,8 @@ class calendar : public sc_core::sc_module {
     // From this many pending entries on, fire_head() prefetches the next owner's fields
     // (about the size at which a network's state outgrows the processor's caches).
     static constexpr std::size_t prefetch_min_entries = 256;
+    // Lines of the hot range prefetched (a device's range, the longest, has 7).
+    static constexpr std::uintptr_t prefetched_lines = 7;
     std::size_t earliest_child(std::size_t i) const;   // npos for a leaf
     // Put key k in slot i, or further up towards the root (sift_up) or down towards the
     // leaves (sift_down), moving the entries in its way; pos_ follows every move.
@@ -135,7 +137,7 @@ class calendar : public sc_core::sc_module {
 };
 
 // The bytes from `first` to the end of `last` (two members of one object): a timer's hot range.
-// At most 1 KiB (16 prefetches); 0 (nothing) if `last` comes before `first`, e.g. after the
+// At most 1 KiB; 0 (nothing) if `last` comes before `first`, e.g. after the
 // members were reordered.
 template <class A, class B>
 std::uint32_t hot_range(const A* first, const B* last) {
