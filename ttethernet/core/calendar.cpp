@@ -57,17 +57,21 @@ std::uint32_t calendar::add_timer(void* owner, callback fn, const void* hot, std
 // networks (5 to 50 entries) the fixed cost of each call, not the depth, was most of an
 // event's calendar work (about 245 instructions per event in star.yaml with 5.5 entries).
 namespace {
-// The earliest of the children of node i among n entries (first = 4i + 1 < n).
+// The earliest of the children of node i among n entries (first = 8i + 1 < n).
 template <class Key, class Before>
 [[gnu::always_inline]] inline std::size_t earliest_of_children(const Key* h, std::size_t first, std::size_t n,
                                                                Before before) {
-    if (first + 4 <= n) {
-        // Four children (every node but the last parent): a tournament, the winners picked
+    if (first + 8 <= n) {
+        // Eight children (every node but the last parent): a tournament, the winners picked
         // by index arithmetic (was a loop with a branch per child). Keys never tie (each has
         // its own sequence number), so any order of comparison finds the same child.
         const std::size_t a = first + before(h[first + 1], h[first]);
         const std::size_t b = first + 2 + before(h[first + 3], h[first + 2]);
-        return before(h[b], h[a]) ? b : a;
+        const std::size_t c = first + 4 + before(h[first + 5], h[first + 4]);
+        const std::size_t d = first + 6 + before(h[first + 7], h[first + 6]);
+        const std::size_t ab = before(h[b], h[a]) ? b : a;
+        const std::size_t cd = before(h[d], h[c]) ? d : c;
+        return before(h[cd], h[ab]) ? cd : ab;
     }
     std::size_t child = first;
     for (std::size_t c = first + 1; c < n; ++c)
@@ -84,7 +88,7 @@ template <class Key>
 } // namespace
 
 std::size_t calendar::earliest_child(std::size_t i) const {
-    static_assert(arity == 4);
+    static_assert(arity == 8);
     const std::size_t first = arity * i + 1;
     if (first >= heap_.size()) return npos;
     return earliest_of_children(heap_.data(), first, heap_.size(), before);

@@ -77,7 +77,7 @@ class calendar : public sc_core::sc_module {
   private:
     SC_HAS_PROCESS(calendar);
     explicit calendar(sc_core::sc_module_name name);
-    // 16 bytes, so that the four children of a node share a cache line. The sequence number
+    // 16 bytes, so that the eight children of a node fill two cache lines. The sequence number
     // wraps; it only orders entries due at the same instant, compared modulo 2^32.
     struct key {
         ps_t at = 0;
@@ -98,7 +98,10 @@ class calendar : public sc_core::sc_module {
     static bool before(const key& a, const key& b) {
         return a.at != b.at ? a.at < b.at : static_cast<std::int32_t>(a.seq - b.seq) < 0;
     }
-    static constexpr std::size_t arity = 4;   // a 4-ary heap: half the depth of a binary one
+    // An 8-ary heap: a third of the depth of a binary one. A level's eight children are
+    // compared as a tournament of independent pairs, so a level costs little more time than
+    // a 4-ary heap's, and scale_16's 50-entry heap is two levels deep instead of three.
+    static constexpr std::size_t arity = 8;
     // From this many pending entries on, fire_head() prefetches the next owner's fields
     // (about the size at which a network's state outgrows the processor's caches).
     static constexpr std::size_t prefetch_min_entries = 256;
