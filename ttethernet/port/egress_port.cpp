@@ -117,6 +117,22 @@ void egress_port::service() {
     try_start();
 }
 
+std::size_t first_unended_reservation(const std::vector<tt_reservation>& slots, ps_t phase) {
+    if (slots.empty()) return 0;
+    // By halving steps that depend on the count only (the reservations do not overlap, so
+    // their ends are sorted too): where the phase falls is random from one search to the
+    // next, and a branch per step, as in std::upper_bound, was mispredicted about every
+    // other step.
+    const tt_reservation* it = slots.data();
+    for (std::size_t count = slots.size(); count > 1;) {
+        const std::size_t half = count / 2;
+        it += it[half].start + it[half].length <= phase ? half : 0;
+        count -= half;
+    }
+    it += it->start + it->length <= phase;
+    return static_cast<std::size_t>(it - slots.data());
+}
+
 ps_t egress_port::free_until(ps_t now, ps_t& resume) {
     resume = never;
     if (!blocks_for_tt_) return never;
@@ -132,17 +148,8 @@ ps_t egress_port::free_until(ps_t now, ps_t& resume) {
     const ps_t cycle_start = local - local % cycle;
     const ps_t phase = local - cycle_start;
     const auto& slots = params_.tt_slots;
-    // First reservation that has not ended at `phase` (the reservations do not overlap, so
-    // their ends are sorted too), by halving steps that depend on the count only: where
-    // `phase` falls is random from one search to the next, and a branch per step (as in
-    // std::upper_bound) was mispredicted about every other step.
-    const tt_reservation* it = slots.data();
-    for (std::size_t n = slots.size(); n > 1;) {
-        const std::size_t half = n / 2;
-        it += it[half].start + it[half].length <= phase ? half : 0;
-        n -= half;
-    }
-    it += it->start + it->length <= phase;
+    const std::size_t next = first_unended_reservation(slots, phase);
+    const tt_reservation* const it = slots.data() + next;
     ps_t next_start;
     ps_t next_end;
     if (it == slots.data() + slots.size()) {

@@ -36,6 +36,10 @@ struct tt_reservation {
     ps_t length = 0;   // frame slot time incl. IFG
 };
 
+// The index of the first of `slots` (sorted, non-overlapping) that has not ended at `phase`,
+// slots.size() if every one has.
+std::size_t first_unended_reservation(const std::vector<tt_reservation>& slots, ps_t phase);
+
 struct port_params {
     std::uint64_t rate_bps = 100'000'000;
     integration_policy policy = integration_policy::timely_block;
