@@ -170,11 +170,9 @@ ps_t egress_port::free_until(ps_t now, ps_t& resume) {
 void egress_port::try_start() {
     const ps_t now = now_ps();
     if (now < busy_until_) {
-        const bool lower_in_progress =
-            current_ && current_from_ != source::tt && now < current_last_bit_;
-        if (policy_ == integration_policy::preemption && !tt_q_.empty() && lower_in_progress) {
-            preempt(now);
-        }
+        if (policy_ == integration_policy::preemption && !tt_q_.empty() && current_ &&
+            current_from_ != source::tt && now < current_last_bit_)
+            preempt(now);   // a lower-class frame on the wire
         arm(next_look());
         return;
     }
@@ -287,7 +285,11 @@ void egress_port::start(frame_ref f, source from, int rc_index) {
     eth_transaction txn{eth_command::start, f, now};
     transport(tx_direct_, tx, txn);
     if (observer_) observer_->on_transmit(id_, *f, now, now + wire);
-    current_ = std::move(f);
+    // Only a port that may preempt needs the frame on the wire again (to abort and queue it).
+    // Elsewhere the link's reference keeps it while it travels, and this one is dropped now,
+    // while the frame's line is in the cache: dropped at the next start, the decrement
+    // found the line cold and its outcome (the last reference or not) was mispredicted.
+    if (policy_ == integration_policy::preemption) current_ = std::move(f);
     if (has_pending()) {
         // At the end of the transmission an earlier wake-up stays (arm): replacing it would
         // give this port's wake-up a new place among those due at the same instant (two

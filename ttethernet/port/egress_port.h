@@ -148,7 +148,7 @@ class egress_port : public sc_core::sc_module, private eth_receiver_if, private 
     alignas(64) ps_t busy_until_ = 0;   // transmitter free again (after the IFG)
     ps_t current_first_ = 0;
     ps_t current_last_bit_ = 0;
-    frame_ref current_;                 // frame in transmission (for preemption)
+    frame_ref current_;                 // frame in transmission (kept only where preemption may abort it)
     source current_from_ = source::none;
     bool down_ = false;
     bool source_port_;
