@@ -204,7 +204,7 @@ void calendar::arm_kernel() {
     wake_.notify(to_sc(head - kernel_now_ps()));
 }
 
-void calendar::fire_head() {
+[[gnu::always_inline]] inline void calendar::fire_head() {
     // The entry stays in the heap while its callback runs (it cannot move: every entry made
     // meanwhile is due later); most callbacks re-arm their own timer, which then reuses it.
     const std::uint32_t id = heap_.front().id;
