@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ttethernet/core/partition_point.h"
 #include "ttethernet/sync/permanence.h"
 
 namespace tte {
@@ -118,19 +119,9 @@ void egress_port::service() {
 }
 
 std::size_t first_unended_reservation(const std::vector<tt_reservation>& slots, ps_t phase) {
-    if (slots.empty()) return 0;
-    // By halving steps that depend on the count only (the reservations do not overlap, so
-    // their ends are sorted too): where the phase falls is random from one search to the
-    // next, and a branch per step, as in std::upper_bound, was mispredicted about every
-    // other step.
-    const tt_reservation* it = slots.data();
-    for (std::size_t count = slots.size(); count > 1;) {
-        const std::size_t half = count / 2;
-        it += it[half].start + it[half].length <= phase ? half : 0;
-        count -= half;
-    }
-    it += it->start + it->length <= phase;
-    return static_cast<std::size_t>(it - slots.data());
+    // The reservations do not overlap, so the ended ones are a prefix.
+    return partition_point_without_branches(slots.data(), slots.size(),
+                                            [phase](const tt_reservation& r) { return r.start + r.length <= phase; });
 }
 
 ps_t egress_port::free_until(ps_t now, ps_t& resume) {
@@ -149,15 +140,14 @@ ps_t egress_port::free_until(ps_t now, ps_t& resume) {
     const ps_t phase = local - cycle_start;
     const auto& slots = params_.tt_slots;
     const std::size_t next = first_unended_reservation(slots, phase);
-    const tt_reservation* const it = slots.data() + next;
     ps_t next_start;
     ps_t next_end;
-    if (it == slots.data() + slots.size()) {
+    if (next == slots.size()) {   // all ended: the first of the next cycle
         next_start = cycle_start + cycle + slots.front().start;
         next_end = next_start + slots.front().length;
     } else {
-        next_start = cycle_start + it->start;
-        next_end = next_start + it->length;
+        next_start = cycle_start + slots[next].start;
+        next_end = next_start + slots[next].length;
     }
     next_tt_.clock_version = clock_.version();
     next_tt_.start = clock_.sim_at(next_start);

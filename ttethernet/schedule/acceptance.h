@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ttethernet/core/observer.h"
+#include "ttethernet/core/partition_point.h"
 #include "ttethernet/schedule/tt_window.h"
 
 namespace tte {
@@ -61,20 +62,10 @@ class ct_id_index {
         ids_.reserve(sorted.size());
         for (const T& e : sorted) ids_.push_back(id_of(e));
     }
-    // Without a branch on the keys (the halving steps depend on the size only): which half
-    // holds a frame's CT-ID is random from one frame to the next, and std::lower_bound's
-    // branch per step was mispredicted about every other step.
     int find(std::uint16_t id) const {
-        std::size_t n = ids_.size();
-        if (n == 0) return -1;
-        const std::uint16_t* const first = ids_.data();
-        const std::uint16_t* last_not_above = first;   // the last key <= id, if any is
-        while (n > 1) {
-            const std::size_t half = n / 2;
-            last_not_above += last_not_above[half] <= id ? half : 0;
-            n -= half;
-        }
-        return *last_not_above == id ? static_cast<int>(last_not_above - first) : -1;
+        const std::size_t below_or_at =
+            partition_point_without_branches(ids_.data(), ids_.size(), [id](std::uint16_t key) { return key <= id; });
+        return below_or_at > 0 && ids_[below_or_at - 1] == id ? static_cast<int>(below_or_at - 1) : -1;
     }
 
   private:
