@@ -13,7 +13,7 @@ namespace tte {
 template <class T, class Pred>
 std::size_t partition_point_without_branches(const T* first, std::size_t n, Pred pred) {
     if (n == 0) return 0;
-    const T* last_in = first;   // the prefix's last element, if the prefix is not empty
+    const T* last_in = first;   // the last element found in the prefix (first while none is)
     while (n > 1) {
         const std::size_t half = n / 2;
         const T* const probe = last_in + half;
