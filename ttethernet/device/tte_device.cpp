@@ -139,13 +139,10 @@ void tte_device::at_local(ps_t local_time, std::uint32_t kind, std::uint32_t ind
 
 // A binary min-heap on (local, seq) with std::make_heap's layout (step_clock rebuilds it so).
 namespace {
+// Both comparisons made and combined bitwise, without a branch: which of two children is
+// earlier is random, and sink_entry adds the answer to an index.
 bool before(ps_t local, std::uint64_t seq, ps_t other_local, std::uint64_t other_seq) {
-    return local != other_local ? local < other_local : seq < other_seq;
-}
-// before() of two entries without a branch (both comparisons made, combined bitwise).
-template <class Entry>
-std::size_t earlier(const Entry& a, const Entry& b) {
-    return static_cast<std::size_t>((a.local < b.local) | ((a.local == b.local) & (a.seq < b.seq)));
+    return (local < other_local) | ((local == other_local) & (seq < other_seq));
 }
 } // namespace
 
@@ -177,7 +174,8 @@ void tte_device::sink_entry(ps_t local, std::uint64_t seq, std::uint32_t slot, s
     for (std::size_t child = 1; child < n; child = 2 * i + 1) {
         // The earlier of the two children by index arithmetic: which one it is is random,
         // and a branch on it was mispredicted about every other level.
-        if (child + 1 < n) child += earlier(heap_[child + 1], heap_[child]);
+        if (child + 1 < n)
+            child += before(heap_[child + 1].local, heap_[child + 1].seq, heap_[child].local, heap_[child].seq);
         const entry& c = heap_[child];
         if (before(local, seq, c.local, c.seq)) break;
         heap_[i] = c;

@@ -1,7 +1,6 @@
 #pragma once
 // The per-VL acceptance rules that switches and end systems apply alike (as6802.md §6.2,
 // §6.3), and the CT-ID lookup they both need. Pure logic on local times.
-#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <optional>
