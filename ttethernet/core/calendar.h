@@ -7,10 +7,10 @@
 // notification objects, and triggering one touches the event and its process. With the
 // thousands of links and ports of a large network pending at once, that was 40 % of a
 // 128-end-system run (sc_ppq heapify, sc_notify_time_compare, sc_event::trigger) and more at
-// 1024. Here the heap is one contiguous array of small keys.
+// 1024. Here the entries are small keys in a few flat arrays (see the notes on layout below).
 //
 // Order: entries due at the same instant run in the order they were (re)scheduled, a total
-// order (time, then sequence number) independent of the heap's layout. An entry scheduled
+// order (time, then sequence number) independent of where the entries are kept. An entry scheduled
 // for the current instant from inside a callback runs in the same activation, after every
 // entry already due — where a SystemC delta notification would run, after the current delta.
 //
@@ -64,10 +64,18 @@ class calendar : public sc_core::sc_module {
     // Wake `id` at `at`, replacing a pending wake-up.
     void reschedule(std::uint32_t id, ps_t at);
     void cancel(std::uint32_t id);
-    bool pending(std::uint32_t id) const { return pos_[id] != npos && id != firing_; }
+    bool pending(std::uint32_t id) const { return pos_[id] != npos; }
     // True while a callback of this calendar runs.
     bool in_callback() const { return running_; }
-    ps_t due(std::uint32_t id) const { return pending(id) ? heap_[pos_[id]].at : -1; }
+    ps_t due(std::uint32_t id) const { return pending(id) ? nodes_[id].at : -1; }
+
+    // Where the pending entries are (for the tests: see the private part's notes on layout).
+    struct occupancy {
+        std::size_t near = 0, wheel = 0, far = 0;
+        bool all_near = false;        // no wheel: every entry in the current bucket
+        unsigned bucket_shift = 0;    // buckets of 2^bucket_shift ps
+    };
+    occupancy where() const { return {few_.size() + near_.size() - near_head_, wheel_count_, far_.size(), all_near_, shift_}; }
 
     // Callbacks run since the start (model events, for the cost accounting).
     std::uint64_t fired() const { return fired_; }
@@ -77,8 +85,8 @@ class calendar : public sc_core::sc_module {
   private:
     SC_HAS_PROCESS(calendar);
     explicit calendar(sc_core::sc_module_name name);
-    // 16 bytes, so that the eight children of a node fill two cache lines. The sequence number
-    // wraps; it only orders entries due at the same instant, compared modulo 2^32.
+    // 16 bytes, four to a cache line. The sequence number wraps; it only orders entries due at
+    // the same instant, compared modulo 2^32.
     struct key {
         ps_t at = 0;
         std::uint32_t seq = 0;
@@ -98,41 +106,104 @@ class calendar : public sc_core::sc_module {
     static bool before(const key& a, const key& b) {
         return a.at != b.at ? a.at < b.at : static_cast<std::int32_t>(a.seq - b.seq) < 0;
     }
-    // An 8-ary heap: a third of the depth of a binary one. A level's eight children are
-    // compared as a tournament of independent pairs, so a level costs little more time than
-    // a 4-ary heap's, and scale_16's 50-entry heap is two levels deep instead of three.
-    static constexpr std::size_t arity = 8;
+    // Where the pending entries are: three places, by instant.
+    //  - the current bucket (near_): every entry due before near_end_, sorted, fired from the
+    //    front; a handful of entries, so an entry that joins it is placed by a short search
+    //    from the end.
+    //  - the wheel: wheel_buckets buckets of 2^shift_ ps, covering [near_end_, horizon()).
+    //    An entry joins its bucket's list at the head, at no search; when the bucket's turn
+    //    comes, the list is sorted into near_ (turned round first: in scheduling order, the
+    //    many entries that share an instant are in order already).
+    //  - the far heap (far_): entries due at or after horizon(), moved into the wheel as the
+    //    horizon passes them.
+    // Which entry runs next is always the earliest key (time, then scheduling order), never
+    // a matter of the layout. adapt_width() reconsiders the layout now and then: buckets about
+    // as wide as the mean time between two events, or, with few entries pending (a small
+    // network: star.yaml has five or six), no wheel at all: every entry in few_, unsorted,
+    // the earliest found by a scan when it leaves (an insertion is an append; a sorted array's
+    // search for the place mispredicted its exit at most insertions).
+    // Why not one heap of all entries (as before): most entries are due late (a link's next
+    // arrival, a port's next wake-up, a device's next send) and sank through every level of
+    // it, and the head's removal went down every level again: at 128 end systems about 400
+    // instructions per event, a third of the run.
+    static constexpr std::uint32_t wheel_buckets = 16384;
+    static constexpr std::uint32_t wheel_mask = wheel_buckets - 1;
+    // pos_ of an entry: near_tag, wheel_tag, far_tag | its index in the far heap, or npos.
+    static constexpr std::uint32_t near_tag = 0x80000001u;
+    static constexpr std::uint32_t wheel_tag = 0x80000000u;
+    static constexpr std::uint32_t far_tag = 0x40000000u;
+    // Per timer: its due instant and order while pending, and the next entry of its bucket.
+    struct node {
+        ps_t at = 0;
+        std::uint32_t seq = 0;
+        std::uint32_t next = npos;
+    };
+    // The far heap: 4-ary, with pos_ following every move.
+    static constexpr std::size_t arity = 4;
     // From this many pending entries on, fire_head() prefetches the next owner's fields
     // (about the size at which a network's state outgrows the processor's caches).
     static constexpr std::size_t prefetch_min_entries = 256;
     // Lines of the hot range prefetched (a device's range, the longest, has 7).
     static constexpr std::uintptr_t prefetched_lines = 7;
-    std::size_t earliest_child(std::size_t i) const;   // npos for a leaf
-    // Put key k in slot i, or further up towards the root (sift_up) or down towards the
-    // leaves (sift_down), moving the entries in its way; pos_ follows every move.
-    void sift_up(std::size_t i, key k);
-    void sift_down(std::size_t i, key k);
-    void remove_at(std::size_t i);
-    void restore(std::size_t i, key k);     // k replaces entry i: sift it up or down
-    void move_to(std::size_t i, ps_t at);   // a new instant (and order) for entry i
+    // The layout is reconsidered after the first first_adapt events, then every adapt_every.
+    static constexpr std::uint64_t first_adapt = 1024;
+    static constexpr std::uint64_t adapt_every = 65536;
+    // Below this many pending entries there is no wheel (see adapt_width()).
+    static constexpr std::size_t few_entries = 8;
+    void far_sift_up(std::size_t i, key k);
+    void far_sift_down(std::size_t i, key k);
+    void far_remove_at(std::size_t i);
+    ps_t horizon() const {
+        return all_near_ ? std::numeric_limits<ps_t>::max() : bucket_start_ + (static_cast<ps_t>(wheel_buckets) << shift_);
+    }
+    void insert(key k);                     // into near_, the wheel or the far heap
+    void near_insert(key k);
+    void link(key k);                       // into its wheel bucket
+    void remove(std::uint32_t id);          // a pending entry, wherever it is
+    void start_bucket_at(ps_t at);          // the bucket holding `at` becomes the current one
+    void pull_far();                        // far entries the horizon has passed: into the wheel
+    // Make near_ hold the calendar's head; false: nothing is pending.
+    bool settle() { return all_near_ ? !few_.empty() : near_head_ < near_.size() || refill(); }
+    bool refill();
+    void adapt_width(ps_t now);
+    void rebuild(bool all_near, unsigned shift);
+    std::size_t pending_count() const { return few_.size() + near_.size() - near_head_ + wheel_count_ + far_.size(); }
+    const key& head() const { return all_near_ ? few_[earliest_] : near_[near_head_]; }
+    void take_few(std::size_t i);           // entry i out of few_, the earliest found again
     // Arm the kernel event for the head unless a callback runs (run() arms it when done) or
     // it is armed for an earlier instant already.
     void arm() {
-        if (!running_ && !heap_.empty() && heap_.front().at < armed_at_) arm_kernel();
+        if (!running_ && settle() && head().at < armed_at_) arm_kernel();
     }
     void arm_kernel();
     void run();
     void fire_head();
 
-    std::vector<key> heap_;
-    std::vector<std::uint32_t> pos_;     // per timer: its index in heap_, or npos
+    std::vector<key> near_;              // the current bucket, sorted; fired up to near_head_
+    std::size_t near_head_ = 0;
+    std::vector<key> few_;               // without a wheel: every entry, unsorted
+    std::size_t earliest_ = 0;           // the earliest of few_
+    std::vector<key> far_;               // the far heap
+    std::vector<std::uint32_t> pos_;     // per timer: where its entry is (see near_tag), or npos
+    std::vector<node> nodes_;            // per timer
+    std::vector<std::uint32_t> heads_ = std::vector<std::uint32_t>(wheel_buckets, npos);   // per bucket
+    std::uint64_t occupied_[wheel_buckets / 64] = {};   // a bit per non-empty bucket
+    std::size_t wheel_count_ = 0;
+    unsigned shift_ = 20;                // bucket width 2^shift_ ps (about 1 us to begin with)
+    bool all_near_ = false;              // every entry in near_, no wheel
+    std::uint64_t adapt_at_ = first_adapt;   // fired_ at the next adapt_width()
+    std::uint64_t adapted_fired_ = 0;
+    std::uint32_t bucket_ = 0;           // the current bucket
+    ps_t bucket_start_ = 0;              // its first instant
+    ps_t near_end_ = ps_t{1} << 20;      // and the first after it
+    ps_t adapted_at_ = 0;                // the instant of the last adapt_width()
+    std::vector<key> spill_;             // rebuild()'s scratch
     std::vector<target> targets_;        // per timer
     std::vector<callback> callbacks_;    // the distinct callbacks of all timers
     std::uint32_t seq_ = 0;
     static constexpr ps_t never = std::numeric_limits<ps_t>::max();
     ps_t armed_at_ = never;              // the kernel event's pending time
     bool running_ = false;
-    std::uint32_t firing_ = npos;        // the timer whose callback runs, its entry still in the heap
     ps_t ahead_limit_ = -1;
     sc_core::sc_event wake_;
     std::uint64_t fired_ = 0;

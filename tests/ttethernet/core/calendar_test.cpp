@@ -153,6 +153,44 @@ TEST(Calendar, RunsAheadOnlyUpToTheKernelsNextActivityAndNeverThroughExternalEnt
     EXPECT_EQ(kernel_time, want_kernel);
 }
 
+// The naive model of the calendar: each pending timer's (due, scheduling order), and the
+// operations applied to it and to the probes alike.
+struct naive_model {
+    std::map<int, std::pair<ps_t, std::uint64_t>> due;
+    std::uint64_t order = 0;
+    // On timer `id`, due `at`: notify (keeps the earlier; half the time), reschedule, or
+    // cancel (unless `may_cancel` is false), as the next random number says.
+    void random_operation(probes& p, std::mt19937_64& rng, int id, ps_t at, bool may_cancel = true) {
+        switch (rng() % 4) {
+        case 0:
+        case 1: notify(p, id, at); break;
+        case 2:
+            due[id] = {at, order++};
+            p[id].reschedule(at);
+            break;
+        default:
+            if (!may_cancel) break;
+            due.erase(id);
+            p[id].cancel();
+        }
+    }
+    void notify(probes& p, int id, ps_t at) {
+        auto it = due.find(id);
+        if (it == due.end() || at < it->second.first) due[id] = {at, order++};
+        p[id].notify_at(at);
+    }
+    // Timer `id` fires now: true if it is the pending entry with the smallest (due, order),
+    // due now. It leaves the model.
+    bool fires(int id) {
+        auto best = due.begin();
+        for (auto it = due.begin(); it != due.end(); ++it)
+            if (it->second < best->second) best = it;
+        const bool right = best != due.end() && best->first == id && best->second.first == now_ps();
+        due.erase(id);
+        return right;
+    }
+};
+
 // Random operations against a naive model: every firing must be the pending entry with the
 // smallest (time, scheduling order), at its time; nothing may fire twice or be lost.
 // `n` timers under random notify/reschedule/cancel from inside callbacks; returns the most
@@ -160,40 +198,20 @@ TEST(Calendar, RunsAheadOnlyUpToTheKernelsNextActivityAndNeverThroughExternalEnt
 std::size_t check_random_operations_against_a_naive_model(int n) {
     probes p(n);
     std::size_t most_pending = 0;
-    std::map<int, std::pair<ps_t, std::uint64_t>> model;   // id -> (due, order)
-    std::uint64_t order = 0;
+    naive_model model;
     std::mt19937_64 rng(7);
     int fired_count = 0, mismatches = 0;
     auto act = [&] {
         for (int k = 0; k < 3; ++k) {
             const int id = static_cast<int>(rng() % n);
             const ps_t at = now_ps() + static_cast<ps_t>(rng() % 50);   // many ties
-            switch (rng() % 4) {
-            case 0:
-            case 1: {   // notify: keeps the earlier
-                auto it = model.find(id);
-                if (it == model.end() || at < it->second.first) model[id] = {at, order++};
-                p[id].notify_at(at);
-                break;
-            }
-            case 2:
-                model[id] = {at, order++};
-                p[id].reschedule(at);
-                break;
-            default:
-                model.erase(id);
-                p[id].cancel();
-            }
+            model.random_operation(p, rng, id, at);
         }
     };
     p.on_fire = [&](int id) {
         ++fired_count;
-        most_pending = std::max(most_pending, model.size());
-        auto best = model.begin();
-        for (auto it = model.begin(); it != model.end(); ++it)
-            if (it->second < best->second) best = it;
-        if (best == model.end() || best->first != id || best->second.first != now_ps()) ++mismatches;
-        model.erase(id);
+        most_pending = std::max(most_pending, model.due.size());
+        if (!model.fires(id)) ++mismatches;
         if (fired_count < 20000) act();
     };
     script s("s");
@@ -203,16 +221,92 @@ std::size_t check_random_operations_against_a_naive_model(int n) {
     sc_core::sc_start(to_sc(10 * ps_per_ms));
     EXPECT_GE(fired_count, 20000);
     EXPECT_EQ(mismatches, 0);
-    EXPECT_TRUE(model.empty());   // what the model still holds never fired
+    EXPECT_TRUE(model.due.empty());   // what the model still holds never fired
     return most_pending;
 }
 
 TEST(Calendar, RandomOperationsMatchANaiveModel) { check_random_operations_against_a_naive_model(64); }
 
-// From 256 pending entries on, each firing also prefetches the next entry's owner: the
-// order must stay the same.
+// From 256 pending entries on, each firing also prefetches the next entry's owner, and the
+// entries are kept in the wheel's buckets: the order must stay the same.
 TEST(Calendar, RandomOperationsOnALargeHeapMatchANaiveModel) {
     EXPECT_GE(check_random_operations_against_a_naive_model(800), 256u);   // calendar.h: prefetch_min_entries
+}
+
+// Entries due far apart, at changing rates, with few and with many pending: the wheel's
+// buckets, the far heap beyond the wheel's span, the changes of bucket width, and the layout
+// without a wheel for few entries, all against the naive model. Four phases of `per_phase`
+// firings each: few timers due within a microsecond (no wheel), then all timers with
+// delays from picoseconds to two seconds (wheel and far heap), then dense short delays (the
+// buckets narrow), then sparse long ones (they widen).
+struct spread_run {
+    int mismatches = 0, fired = 0;
+    std::size_t most_wheel = 0, most_far = 0;
+    bool saw_all_near = false, saw_wheel = false;
+    std::vector<unsigned> shifts;   // bucket widths seen, in order of appearance
+    bool model_empty = false;
+};
+
+spread_run run_spread_operations(int n, int per_phase) {
+    probes p(n);
+    spread_run r;
+    naive_model model;
+    std::mt19937_64 rng(11);
+    auto delay = [&](int phase) -> ps_t {
+        switch (phase) {
+        case 0: return static_cast<ps_t>(rng() % ps_per_us);
+        case 1:
+            switch (rng() % 4) {
+            case 0: return static_cast<ps_t>(rng() % 50);   // ties
+            case 1: return static_cast<ps_t>(rng() % (100 * ps_per_us));
+            case 2: return static_cast<ps_t>(rng() % (5 * ps_per_ms));
+            default: return static_cast<ps_t>(rng() % (2 * ps_per_s));
+            }
+        case 2: return static_cast<ps_t>(rng() % (2 * ps_per_us));
+        default: return static_cast<ps_t>(rng() % (20 * ps_per_ms));
+        }
+    };
+    auto act = [&](int self) {
+        const int phase = r.fired / per_phase;
+        const int ids = phase == 0 ? 4 : n;
+        // The fired timer again (so that the population never dies out), then random ones.
+        if (self >= 0) model.notify(p, self, now_ps() + delay(phase));   // not pending: the new instant
+        for (int k = 0; k < 3; ++k) {
+            const int id = static_cast<int>(rng() % static_cast<std::uint64_t>(ids));
+            const ps_t at = now_ps() + delay(phase);
+            model.random_operation(p, rng, id, at, model.due.size() > 2);   // a few stay pending
+        }
+    };
+    p.on_fire = [&](int id) {
+        ++r.fired;
+        if (!model.fires(id)) ++r.mismatches;
+        const calendar::occupancy o = calendar::current().where();
+        r.most_wheel = std::max(r.most_wheel, o.wheel);
+        r.most_far = std::max(r.most_far, o.far);
+        (o.all_near ? r.saw_all_near : r.saw_wheel) = true;
+        if (!o.all_near && (r.shifts.empty() || r.shifts.back() != o.bucket_shift)) r.shifts.push_back(o.bucket_shift);
+        if (r.fired < 4 * per_phase) act(id);
+    };
+    script s("s");
+    s.steps.push_back({0, [&] {
+                           for (int i = 0; i < 4; ++i) act(-1);
+                       }});
+    sc_core::sc_start(to_sc(100 * ps_per_s));
+    r.model_empty = model.due.empty();
+    return r;
+}
+
+TEST(Calendar, EntriesSpreadOverSecondsAtChangingRatesMatchANaiveModel) {
+    const spread_run r = run_spread_operations(800, 70000);
+    EXPECT_GE(r.fired, 4 * 70000);
+    EXPECT_EQ(r.mismatches, 0);
+    EXPECT_TRUE(r.model_empty);   // what the model still holds never fired
+    // The run went through every layout (else it would prove nothing about them).
+    EXPECT_TRUE(r.saw_all_near);
+    EXPECT_TRUE(r.saw_wheel);
+    EXPECT_GT(r.most_wheel, 100u);
+    EXPECT_GT(r.most_far, 10u);
+    EXPECT_GE(r.shifts.size(), 3u);
 }
 
 // A timer's hot range: from the first member to the end of the last, nothing when they are
