@@ -284,7 +284,7 @@ void calendar::rebuild(bool all_near, unsigned shift) {
     shift_ = shift;
     if (all_near) {
         bucket_start_ = 0;
-        near_end_ = std::numeric_limits<ps_t>::max();
+        near_end_ = never;
     } else {
         start_bucket_at(spill_.empty() ? now_ps() : spill_.front().at);
     }
@@ -305,11 +305,8 @@ void calendar::notify_at(std::uint32_t id, ps_t at) {
 }
 
 void calendar::reschedule(std::uint32_t id, ps_t at) {
-    const ps_t now = now_ps();
-    if (at < now) at = now;
     if (pos_[id] != npos) remove(id);
-    insert(key{at, seq_++, id});
-    arm();
+    notify_at(id, at);
 }
 
 void calendar::cancel(std::uint32_t id) {

@@ -154,7 +154,7 @@ class calendar : public sc_core::sc_module {
     void far_sift_down(std::size_t i, key k);
     void far_remove_at(std::size_t i);
     ps_t horizon() const {
-        return all_near_ ? std::numeric_limits<ps_t>::max() : bucket_start_ + (static_cast<ps_t>(wheel_buckets) << shift_);
+        return all_near_ ? never : bucket_start_ + (static_cast<ps_t>(wheel_buckets) << shift_);
     }
     void insert(key k);                     // into near_, the wheel or the far heap
     void near_insert(key k);
@@ -189,13 +189,14 @@ class calendar : public sc_core::sc_module {
     std::vector<std::uint32_t> heads_ = std::vector<std::uint32_t>(wheel_buckets, npos);   // per bucket
     std::uint64_t occupied_[wheel_buckets / 64] = {};   // a bit per non-empty bucket
     std::size_t wheel_count_ = 0;
-    unsigned shift_ = 20;                // bucket width 2^shift_ ps (about 1 us to begin with)
+    static constexpr unsigned first_shift = 20;   // about 1 us, until the first adapt_width()
+    unsigned shift_ = first_shift;       // bucket width 2^shift_ ps
     bool all_near_ = false;              // every entry in near_, no wheel
     std::uint64_t adapt_at_ = first_adapt;   // fired_ at the next adapt_width()
     std::uint64_t adapted_fired_ = 0;
     std::uint32_t bucket_ = 0;           // the current bucket
     ps_t bucket_start_ = 0;              // its first instant
-    ps_t near_end_ = ps_t{1} << 20;      // and the first after it
+    ps_t near_end_ = ps_t{1} << first_shift;   // and the first after it
     ps_t adapted_at_ = 0;                // the instant of the last adapt_width()
     std::vector<key> spill_;             // rebuild()'s scratch
     std::vector<target> targets_;        // per timer
