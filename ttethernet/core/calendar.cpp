@@ -99,7 +99,7 @@ void calendar::far_remove_at(std::size_t i) {
 void calendar::insert(key k) {
     nodes_[k.id].at = k.at;
     nodes_[k.id].seq = k.seq;
-    if (all_near_) {
+    if (no_wheel_) {
         // Unsorted: the earliest is tracked as entries come and found again when it goes.
         few_.push_back(k);
         if (few_.size() == 1 || before(k, few_[earliest_])) earliest_ = few_.size() - 1;
@@ -114,17 +114,17 @@ void calendar::insert(key k) {
     }
 }
 
+// k into the sorted keys h[first, i) (slot i free): the later ones move up a slot, from the end.
+[[gnu::always_inline]] inline void calendar::insert_sorted(key* h, std::size_t first, std::size_t i, key k) {
+    for (; i > first && before(k, h[i - 1]); --i) h[i] = h[i - 1];
+    h[i] = k;
+}
+
 void calendar::near_insert(key k) {
     // Usually due after most of the bucket (a new entry has the latest scheduling order, and
     // an entry due at this instant goes after those already due): searched from the end.
-    std::size_t i = near_.size();
     near_.emplace_back();
-    key* h = near_.data();
-    while (i > near_head_ && before(k, h[i - 1])) {
-        h[i] = h[i - 1];
-        --i;
-    }
-    h[i] = k;
+    insert_sorted(near_.data(), near_head_, near_.size() - 1, k);
     pos_[k.id] = near_tag;
 }
 
@@ -142,7 +142,7 @@ void calendar::link(key k) {
 void calendar::remove(std::uint32_t id) {
     const std::uint32_t p = pos_[id];
     pos_[id] = npos;
-    if (p == near_tag && all_near_) {
+    if (p == near_tag && no_wheel_) {
         std::size_t i = 0;
         while (few_[i].id != id) ++i;
         take_few(i);
@@ -228,13 +228,7 @@ bool calendar::refill() {
     if (near_.size() > 16) {
         std::sort(near_.begin(), near_.end(), before);
     } else {
-        key* h = near_.data();
-        for (std::size_t i = 1; i < near_.size(); ++i) {
-            const key k = h[i];
-            std::size_t j = i;
-            for (; j > 0 && before(k, h[j - 1]); --j) h[j] = h[j - 1];
-            h[j] = k;
-        }
+        for (std::size_t i = 1; i < near_.size(); ++i) insert_sorted(near_.data(), 0, i, near_[i]);
     }
     heads_[b] = npos;
     pull_far();
@@ -251,17 +245,17 @@ void calendar::adapt_width(ps_t now) {
     adapted_at_ = now;
     adapted_fired_ = fired_;
     const std::size_t pending = pending_count();
-    if (all_near_ ? pending <= few_entries * 2 : pending < few_entries) {
-        if (!all_near_) rebuild(true, shift_);
+    if (no_wheel_ ? pending <= few_entries * 2 : pending < few_entries) {
+        if (!no_wheel_) rebuild(true, shift_);
         return;
     }
     unsigned want = 0;
     for (ps_t w = gap; w > 1; w >>= 1) ++want;
     want = std::clamp(want, 8u, 40u);
-    if (all_near_ || want + 1 < shift_ || want > shift_ + 1) rebuild(false, want);
+    if (no_wheel_ || want + 1 < shift_ || want > shift_ + 1) rebuild(false, want);
 }
 
-void calendar::rebuild(bool all_near, unsigned shift) {
+void calendar::rebuild(bool no_wheel, unsigned shift) {
     // Every pending entry goes back in under the new layout, its key unchanged (between two
     // callbacks: from fire_head(), before the callback of the entry it took).
     spill_.assign(near_.begin() + static_cast<std::ptrdiff_t>(near_head_), near_.end());
@@ -278,16 +272,12 @@ void calendar::rebuild(bool all_near, unsigned shift) {
     wheel_count_ = 0;
     spill_.insert(spill_.end(), far_.begin(), far_.end());
     far_.clear();
-    // In key order: near_ takes them at its end, each wheel bucket in order.
+    // In key order: near_ takes each at its end, each wheel bucket in order.
     std::sort(spill_.begin(), spill_.end(), before);
-    all_near_ = all_near;
+    no_wheel_ = no_wheel;
     shift_ = shift;
-    if (all_near) {
-        bucket_start_ = 0;
-        near_end_ = never;
-    } else {
-        start_bucket_at(spill_.empty() ? now_ps() : spill_.front().at);
-    }
+    // Without a wheel the buckets' bounds are not read; with one, they start at the earliest.
+    if (!no_wheel) start_bucket_at(spill_.empty() ? now_ps() : spill_.front().at);
     for (const key& k : spill_) insert(k);
 }
 
@@ -324,7 +314,7 @@ void calendar::arm_kernel() {
 [[gnu::always_inline]] inline void calendar::fire_head() {
     // The head leaves before its callback runs (which may schedule it again).
     std::uint32_t id;
-    if (all_near_) {
+    if (no_wheel_) {
         id = few_[earliest_].id;
         take_few(earliest_);
     } else {
@@ -340,7 +330,7 @@ void calendar::arm_kernel() {
     // earlier one): start loading its owner's fields now, so that in a large network their
     // cache misses overlap this callback's work instead of following it. A small network
     // stays in the cache: there it would cost instructions only.
-    if (!all_near_ && near_head_ < near_.size() && pending_count() >= prefetch_min_entries) {
+    if (!no_wheel_ && near_head_ < near_.size() && pending_count() >= prefetch_min_entries) {
         const target& n = targets_[near_[near_head_].id];
         // Every line the range touches (the range need not start a line), as a fixed number
         // of prefetches, the last line repeated for a shorter range (a prefetch of a line

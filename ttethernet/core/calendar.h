@@ -72,10 +72,10 @@ class calendar : public sc_core::sc_module {
     // Where the pending entries are (for the tests: see the private part's notes on layout).
     struct occupancy {
         std::size_t near = 0, wheel = 0, far = 0;
-        bool all_near = false;        // no wheel: every entry in the current bucket
+        bool no_wheel = false;        // every entry in one unsorted array (few pending)
         unsigned bucket_shift = 0;    // buckets of 2^bucket_shift ps
     };
-    occupancy where() const { return {few_.size() + near_.size() - near_head_, wheel_count_, far_.size(), all_near_, shift_}; }
+    occupancy where() const { return {few_.size() + near_.size() - near_head_, wheel_count_, far_.size(), no_wheel_, shift_}; }
 
     // Callbacks run since the start (model events, for the cost accounting).
     std::uint64_t fired() const { return fired_; }
@@ -154,21 +154,22 @@ class calendar : public sc_core::sc_module {
     void far_sift_down(std::size_t i, key k);
     void far_remove_at(std::size_t i);
     ps_t horizon() const {
-        return all_near_ ? never : bucket_start_ + (static_cast<ps_t>(wheel_buckets) << shift_);
+        return bucket_start_ + (static_cast<ps_t>(wheel_buckets) << shift_);
     }
     void insert(key k);                     // into near_, the wheel or the far heap
     void near_insert(key k);
+    static void insert_sorted(key* h, std::size_t first, std::size_t i, key k);
     void link(key k);                       // into its wheel bucket
     void remove(std::uint32_t id);          // a pending entry, wherever it is
     void start_bucket_at(ps_t at);          // the bucket holding `at` becomes the current one
     void pull_far();                        // far entries the horizon has passed: into the wheel
     // Make near_ hold the calendar's head; false: nothing is pending.
-    bool settle() { return all_near_ ? !few_.empty() : near_head_ < near_.size() || refill(); }
+    bool settle() { return no_wheel_ ? !few_.empty() : near_head_ < near_.size() || refill(); }
     bool refill();
     void adapt_width(ps_t now);
-    void rebuild(bool all_near, unsigned shift);
+    void rebuild(bool no_wheel, unsigned shift);
     std::size_t pending_count() const { return few_.size() + near_.size() - near_head_ + wheel_count_ + far_.size(); }
-    const key& head() const { return all_near_ ? few_[earliest_] : near_[near_head_]; }
+    const key& head() const { return no_wheel_ ? few_[earliest_] : near_[near_head_]; }
     void take_few(std::size_t i);           // entry i out of few_, the earliest found again
     // Arm the kernel event for the head unless a callback runs (run() arms it when done) or
     // it is armed for an earlier instant already.
@@ -191,7 +192,7 @@ class calendar : public sc_core::sc_module {
     std::size_t wheel_count_ = 0;
     static constexpr unsigned first_shift = 20;   // about 1 us, until the first adapt_width()
     unsigned shift_ = first_shift;       // bucket width 2^shift_ ps
-    bool all_near_ = false;              // every entry in near_, no wheel
+    bool no_wheel_ = false;              // every entry in few_ (then near_, wheel and far heap are empty)
     std::uint64_t adapt_at_ = first_adapt;   // fired_ at the next adapt_width()
     std::uint64_t adapted_fired_ = 0;
     std::uint32_t bucket_ = 0;           // the current bucket

@@ -242,7 +242,7 @@ TEST(Calendar, RandomOperationsOnALargeHeapMatchANaiveModel) {
 struct spread_run {
     int mismatches = 0, fired = 0;
     std::size_t most_wheel = 0, most_far = 0;
-    bool saw_all_near = false, saw_wheel = false;
+    bool saw_no_wheel = false, saw_wheel = false;
     std::vector<unsigned> shifts;   // bucket widths seen, in order of appearance
     bool model_empty = false;
 };
@@ -283,8 +283,8 @@ spread_run run_spread_operations(int n, int per_phase) {
         const calendar::occupancy o = calendar::current().where();
         r.most_wheel = std::max(r.most_wheel, o.wheel);
         r.most_far = std::max(r.most_far, o.far);
-        (o.all_near ? r.saw_all_near : r.saw_wheel) = true;
-        if (!o.all_near && (r.shifts.empty() || r.shifts.back() != o.bucket_shift)) r.shifts.push_back(o.bucket_shift);
+        (o.no_wheel ? r.saw_no_wheel : r.saw_wheel) = true;
+        if (!o.no_wheel && (r.shifts.empty() || r.shifts.back() != o.bucket_shift)) r.shifts.push_back(o.bucket_shift);
         if (r.fired < 4 * per_phase) act(id);
     };
     script s("s");
@@ -302,7 +302,7 @@ TEST(Calendar, EntriesSpreadOverSecondsAtChangingRatesMatchANaiveModel) {
     EXPECT_EQ(r.mismatches, 0);
     EXPECT_TRUE(r.model_empty);   // what the model still holds never fired
     // The run went through every layout (else it would prove nothing about them).
-    EXPECT_TRUE(r.saw_all_near);
+    EXPECT_TRUE(r.saw_no_wheel);
     EXPECT_TRUE(r.saw_wheel);
     EXPECT_GT(r.most_wheel, 100u);
     EXPECT_GT(r.most_far, 10u);
