@@ -37,6 +37,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # ODE's headers choose dReal from ode/precision.h (double unless dIDESINGLE is defined) and
@@ -65,7 +66,7 @@ endfunction()
 ttesim_library(ttethernet_core DIRS ttethernet/core ttethernet/schedule ttethernet/sync DEPS PkgConfig::SYSTEMC)
 ttesim_library(ttethernet DIRS ttethernet/link ttethernet/port ttethernet/device ttethernet/switch
                ttethernet/endsystem ttethernet/clock DEPS ttethernet_core)
-ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP)
+ttesim_library(traces DIRS traces DEPS ttethernet_core PkgConfig::PCAP Threads::Threads)
 ttesim_library(rtos DIRS rtos DEPS ttethernet)
 # components: the software layer's task bodies (ACC), plain C++.
 ttesim_library(components DIRS cosim/components DEPS)

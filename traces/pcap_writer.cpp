@@ -9,8 +9,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include "ttethernet/core/frame_codec.h"
 
 namespace tte::traces {
@@ -111,8 +109,9 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     pcap_ = pcap_open_dead_with_tstamp_precision(DLT_EN10MB, snaplen ? static_cast<int>(snaplen) : 65535,
                                                  PCAP_TSTAMP_PRECISION_NANO);
     if (!pcap_) throw std::runtime_error("pcap capture " + path + ": libpcap could not create a handle");
-    // Zero-filled now, so that its pages are faulted in before the run, not during it.
+    // Zero-filled now, so that their pages are faulted in before the run, not during it.
     out_.resize(std::max(buffer_bytes, min_buffer_bytes));
+    spare_.resize(out_.size());
     buffered_.reserve(64);
     // libpcap writes the file header through our FILE; the records then go from out_ to
     // the file descriptor (see drain()).
@@ -127,6 +126,8 @@ pcap_capture::pcap_capture(const std::string& path, const network_names& names, 
     }
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("writing the file header failed: ") + std::strerror(errno ? errno : EIO));
+    background_writer::shared().acquire();
+    writer_held_ = true;
 }
 
 std::size_t pcap_capture::buffer_bytes_for(std::size_t captures) {
@@ -295,34 +296,33 @@ void pcap_capture::finalize(std::size_t records) {
 }
 
 void pcap_capture::drain(bool all) {
-    // The final records straight from out_ to the file (an fwrite per record cost about 150
-    // instructions, a third of the record; one fwrite per buffer still copied every byte into
-    // stdio's buffer first); the others move to the front. Nothing is written once a write
-    // has failed.
+    // The final records go to the file straight from out_ (an fwrite per record cost about
+    // 150 instructions, a third of the record; one fwrite per buffer still copied every byte
+    // into stdio's buffer first), on the writer's thread; the others move to the start of
+    // the other buffer, which becomes out_. Nothing is written once a write has failed.
     finalize(all ? buffered_.size() : final_records());
     const std::size_t bytes = final_bytes_;
-    if (bytes > 0 && write_errno_ == 0) write_all(out_.data(), bytes);
-    std::memmove(out_.data(), out_.data() + bytes, out_used_ - bytes);
-    out_used_ -= bytes;
+    if (bytes == 0) return;
+    wait_for_writes();   // the other buffer: written by now, as a rule
+    const std::size_t pending = out_used_ - bytes;
+    if (write_errno_ == 0) {
+        if (spare_.size() < out_.size()) spare_.resize(out_.size());   // out_ grew (add_record)
+        std::memcpy(spare_.data(), out_.data() + bytes, pending);
+        // The file header went through stdio and was flushed; from then on stdio's buffer
+        // stays empty, so writing to its descriptor keeps the file in order.
+        background_writer::shared().submit(channel_, fileno(pcap_dump_file(dumper_)), out_.data(), bytes);
+        out_.swap(spare_);
+    } else {
+        std::memmove(out_.data(), out_.data() + bytes, pending);
+    }
+    out_used_ = pending;
     final_bytes_ = 0;
     for (queued& q : buffered_) q.offset -= static_cast<std::uint32_t>(bytes);
     check_file_error("writing");
 }
 
-void pcap_capture::write_all(const std::uint8_t* bytes, std::size_t n) {
-    // The file header went through stdio and was flushed; from then on stdio's buffer stays
-    // empty, so writing to its descriptor keeps the file in order.
-    const int fd = fileno(pcap_dump_file(dumper_));
-    while (n > 0) {
-        const ssize_t w = ::write(fd, bytes, n);
-        if (w < 0 && errno == EINTR) continue;
-        if (w <= 0) {
-            write_errno_ = w < 0 ? errno : EIO;
-            return;
-        }
-        bytes += w;
-        n -= static_cast<std::size_t>(w);
-    }
+void pcap_capture::wait_for_writes() {
+    if (writer_held_) write_errno_ = background_writer::shared().wait(channel_);
 }
 
 void pcap_capture::check_file_error(const char* doing) {
@@ -332,6 +332,8 @@ void pcap_capture::check_file_error(const char* doing) {
 void pcap_capture::flush() {
     if (!is_open()) return;
     drain(true);
+    wait_for_writes();
+    check_file_error("writing");
     errno = 0;
     if (pcap_dump_flush(dumper_) != 0) fail(std::string("flush failed: ") + std::strerror(errno ? errno : EIO));
 }
@@ -343,6 +345,11 @@ void pcap_capture::close() {
 }
 
 void pcap_capture::release_file() {
+    if (writer_held_) {
+        wait_for_writes();   // nothing may write to the descriptor once it is closed
+        background_writer::shared().release();
+        writer_held_ = false;
+    }
     if (dumper_) pcap_dump_close(dumper_);
     if (pcap_) pcap_close(pcap_);
     dumper_ = nullptr;

@@ -22,7 +22,9 @@
 // the peer never receives it either, so the capture shows exactly the frames that made it.
 //
 // Errors opening or writing the file throw std::runtime_error naming the file and the
-// reason. Hooks after close() are ignored.
+// reason; the buffers are written on a thread of their own (background_writer), so a failed
+// write is reported when the next buffer is full, or at the latest by flush() and close().
+// Hooks after close() are ignored.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -30,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "traces/background_writer.h"
 #include "ttethernet/core/observer.h"
 
 // libpcap's handle types (pcap_t, pcap_dumper_t), declared here to keep pcap.h out of users.
@@ -88,7 +91,9 @@ class pcap_capture : public tte::network_observer {
     std::uint64_t transmissions_aborted() const { return aborted_; }
     // Bytes held for records (the output buffer and the reorder index): stops growing once
     // the capture is warm.
-    std::size_t buffer_bytes() const { return out_.capacity() + buffered_.capacity() * sizeof(queued); }
+    std::size_t buffer_bytes() const {
+        return out_.capacity() + spare_.capacity() + buffered_.capacity() * sizeof(queued);
+    }
 
   private:
     bool captures(port_id at) const;
@@ -97,7 +102,7 @@ class pcap_capture : public tte::network_observer {
     std::size_t final_records() const;          // the first so many of buffered_
     void finalize(std::size_t records);         // the first `records` of buffered_ join the final prefix
     void drain(bool all);                       // the final records (or all) to the file; throws on a write error
-    void write_all(const std::uint8_t* bytes, std::size_t n);   // sets write_errno_ on failure
+    void wait_for_writes();                     // until the file has every byte submitted; sets write_errno_
     void check_file_error(const char* doing);
     void release_file();
     [[noreturn]] void fail(const std::string& reason);
@@ -135,12 +140,19 @@ class pcap_capture : public tte::network_observer {
     static constexpr std::size_t index_batch = 64;   // entries at which the final ones leave
     std::vector<std::uint8_t> out_;
     std::size_t out_used_ = 0;
+    // The final records go to the file on the background writer's thread (see
+    // background_writer.h), straight from out_: out_ and spare_ then change places, the
+    // pending records moving to the start of the new out_. So one buffer fills while the
+    // other is written; a buffer still being written when the other is full is waited for.
+    std::vector<std::uint8_t> spare_;
+    background_writer::channel channel_;
+    bool writer_held_ = false;         // this capture is one of the writer's users
 
     ps_t now_ = 0;                     // latest hook time seen
     std::uint64_t finalized_ = 0;      // records out of the index: in the file or in [0, final_bytes_)
     std::size_t final_bytes_ = 0;      // out_'s prefix of final records no longer indexed
     std::uint64_t aborted_ = 0;
-    int write_errno_ = 0;              // the first failed write's errno; nothing is written after it
+    int write_errno_ = 0;              // the first failed write's errno (as wait() last told); nothing is written after it
 };
 
 } // namespace tte::traces
