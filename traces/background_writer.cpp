@@ -13,6 +13,17 @@ background_writer& background_writer::shared() {
     return writer;
 }
 
+background_writer::~background_writer() {
+    std::thread ending;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+        ending = std::move(thread_);
+    }
+    work_.notify_one();
+    if (ending.joinable()) ending.join();
+}
+
 void background_writer::acquire() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (users_++ > 0) return;

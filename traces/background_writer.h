@@ -28,6 +28,9 @@ class background_writer {
     // The process's writer; acquire() starts its thread for the first user, release() stops
     // it after the last one (every write submitted is done by then).
     static background_writer& shared();
+    // At the process's end: the writes still queued are done (a user that never released,
+    // e.g. a capture left open at exit(), would otherwise end the process in std::terminate).
+    ~background_writer();
     void acquire();
     void release();
 

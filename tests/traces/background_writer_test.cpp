@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -119,6 +120,26 @@ TEST(background_writer, release_by_the_last_user_finishes_every_write_and_the_th
         EXPECT_EQ(read_all(path), expected) << "round " << round;
     }
     w.release();   // no user left: nothing happens
+}
+
+TEST(background_writer, a_user_left_at_exit_still_gets_its_writes_done) {
+    // exit() with the thread running (a user that never released): the writer's destructor
+    // finishes the queue and joins, instead of std::terminate for a joinable thread.
+    const std::string path = test::scratch_dir("background_writer_exit") + "/left";
+    const auto data = buffer(9, 200'000);
+    EXPECT_EXIT(
+        {
+            background_writer& w = background_writer::shared();
+            w.acquire();
+            static background_writer::channel c;
+            const int fd = create(path);
+            for (int i = 0; i < 5; ++i) w.submit(c, fd, data.data(), data.size());
+            std::exit(3);
+        },
+        ::testing::ExitedWithCode(3), "");
+    std::vector<std::uint8_t> expected;
+    for (int i = 0; i < 5; ++i) expected.insert(expected.end(), data.begin(), data.end());
+    EXPECT_EQ(read_all(path), expected);
 }
 
 volatile std::sig_atomic_t handled = 0;   // 1: on the test's thread, 2: on another
