@@ -57,6 +57,9 @@ class pcap_capture : public tte::network_observer {
     // captures of every port, 10 s: 45 ms with 64 KiB buffers, 41-42 ms with 256 KiB; 1 MiB
     // no better), but a large network has a thousand captures: buffer_bytes_for(n) shares a
     // budget of total_buffer_bytes among n captures, within [min_buffer_bytes, max_buffer_bytes].
+    // Each capture holds two buffers of that size (one filling, one being written), so up to
+    // twice the budget in all (1,089 captures at 1024 end systems: 136 MiB; two buffers of half
+    // the size each measured no better, scale_1024 100 ms 1.54-3.78 s against 1.58-3.03 s).
     static constexpr std::size_t min_buffer_bytes = 64 * 1024;
     static constexpr std::size_t max_buffer_bytes = 256 * 1024;
     static constexpr std::size_t total_buffer_bytes = 64 * 1024 * 1024;
