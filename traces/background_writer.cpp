@@ -14,14 +14,8 @@ background_writer& background_writer::shared() {
 }
 
 background_writer::~background_writer() {
-    std::thread ending;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
-        ending = std::move(thread_);
-    }
-    work_.notify_one();
-    if (ending.joinable()) ending.join();
+    std::unique_lock<std::mutex> lock(mutex_);
+    stop(lock);
 }
 
 void background_writer::acquire() {
@@ -40,15 +34,19 @@ void background_writer::acquire() {
 }
 
 void background_writer::release() {
-    std::thread ending;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (users_ == 0 || --users_ > 0) return;
-        stop_ = true;
-        ending = std::move(thread_);
-    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (users_ == 0 || --users_ > 0) return;
+    stop(lock);
+}
+
+void background_writer::stop(std::unique_lock<std::mutex>& lock) {
+    // Decided under the lock (no acquire() in between); the thread ends after the jobs still
+    // queued, and is joined without the lock it needs for them.
+    stop_ = true;
+    std::thread ending = std::move(thread_);
+    lock.unlock();
     work_.notify_one();
-    ending.join();   // after the jobs still queued
+    if (ending.joinable()) ending.join();
 }
 
 void background_writer::submit(channel& c, int fd, const std::uint8_t* bytes, std::size_t n) {

@@ -47,6 +47,7 @@ class background_writer {
         std::size_t n;
     };
     void run();
+    void stop(std::unique_lock<std::mutex>& lock);   // the thread, after its queue; unlocks
     static int write_all(int fd, const std::uint8_t* bytes, std::size_t n);   // 0 or errno
 
     std::mutex mutex_;
