@@ -304,21 +304,17 @@ void pcap_capture::drain(bool all) {
     const std::size_t bytes = final_bytes_;
     if (bytes == 0) return;
     wait_for_writes();   // the other buffer: written by now, as a rule
+    check_file_error("writing");   // a failed write ends the capture here (fail() releases the file)
     const std::size_t pending = out_used_ - bytes;
-    if (write_errno_ == 0) {
-        if (spare_.size() < out_.size()) spare_.resize(out_.size());   // out_ grew (add_record)
-        std::memcpy(spare_.data(), out_.data() + bytes, pending);
-        // The file header went through stdio and was flushed; from then on stdio's buffer
-        // stays empty, so writing to its descriptor keeps the file in order.
-        background_writer::shared().submit(channel_, fileno(pcap_dump_file(dumper_)), out_.data(), bytes);
-        out_.swap(spare_);
-    } else {
-        std::memmove(out_.data(), out_.data() + bytes, pending);
-    }
+    if (spare_.size() < out_.size()) spare_.resize(out_.size());   // out_ grew (add_record)
+    std::memcpy(spare_.data(), out_.data() + bytes, pending);
+    // The file header went through stdio and was flushed; from then on stdio's buffer stays
+    // empty, so writing to its descriptor keeps the file in order.
+    background_writer::shared().submit(channel_, fileno(pcap_dump_file(dumper_)), out_.data(), bytes);
+    out_.swap(spare_);
     out_used_ = pending;
     final_bytes_ = 0;
     for (queued& q : buffered_) q.offset -= static_cast<std::uint32_t>(bytes);
-    check_file_error("writing");
 }
 
 void pcap_capture::wait_for_writes() {
