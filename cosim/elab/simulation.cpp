@@ -205,9 +205,12 @@ void simulation::print_summary(const run_report& r, std::ostream& out) const {
     out << "scenario " << scenario_.name << " (" << scenario_.file << "), seed " << scenario_.seed << "\n";
     out << "simulated " << seconds(r.simulated) << (r.interrupted ? " (interrupted)" : "") << " in " << std::fixed
         << std::setprecision(2) << r.wall_seconds << " s wall, " << r.cpu_seconds << " s CPU";
-    if (r.wall_seconds > 0)
-        out << " (" << std::setprecision(1) << static_cast<double>(r.simulated) / ps_per_s / r.wall_seconds
-            << " simulated s per wall s)";
+    if (r.wall_seconds > 0) {
+        // Three significant digits below 10, so that a large network's 0.038 does not print as 0.0.
+        const double rate = static_cast<double>(r.simulated) / ps_per_s / r.wall_seconds;
+        const int decimals = rate >= 10 ? 1 : rate >= 1 ? 2 : rate >= 0.1 ? 3 : 4;
+        out << " (" << std::setprecision(decimals) << rate << " simulated s per wall s)";
+    }
     out << "\n";
     out << "kernel: " << r.delta_cycles << " delta cycles, " << r.activations << " process activations, "
         << r.calendar_events << " calendar events (" << r.events_ahead << " ahead of the kernel)";
