@@ -23,9 +23,9 @@
 #include <map>
 #include <string>
 #include <tuple>
-#include <unordered_map>
 #include <vector>
 
+#include "traces/key_index.h"
 #include "ttethernet/core/observer.h"
 
 namespace tte::traces {
@@ -100,8 +100,8 @@ class latency_stats : public tte::network_observer {
     std::map<drop_key, std::uint64_t> drops_;
     // Every delivery and drop finds its entry here in O(1) rather than by a tree search;
     // map nodes never move, so the pointers stay valid.
-    std::unordered_map<std::uint64_t, flow_stats*> flow_index_;
-    std::unordered_map<std::uint64_t, std::uint64_t*> drop_index_;
+    key_index<flow_stats> flow_index_;
+    key_index<std::uint64_t> drop_index_;
     std::array<std::uint64_t, traffic_class_count> transmitted_{};
     std::array<std::uint64_t, traffic_class_count> aborted_{};
     std::array<std::uint64_t, traffic_class_count> delivered_{};
