@@ -1,5 +1,6 @@
 #include "traces/sync_trace.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <iomanip>
@@ -38,7 +39,7 @@ void sync_trace::row(ps_t when, const std::string& device, const char* event, co
 }
 
 void sync_trace::on_sync_state(std::uint16_t device, sync_state from, sync_state to, const char* reason, ps_t when) {
-    device_summary& d = devices_[device];
+    device_summary& d = summary(device);
     if (is_synchronised(to) && !is_synchronised(from)) d.synchronised_since = when;
     d.state = to;
     ++d.transitions;
@@ -48,7 +49,7 @@ void sync_trace::on_sync_state(std::uint16_t device, sync_state from, sync_state
 }
 
 void sync_trace::on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) {
-    device_summary& d = devices_[device];
+    device_summary& d = summary(device);
     ++d.clock_steps;
     const bool correction = is_synchronised(d.state) && when > d.synchronised_since;
     if (correction && std::llabs(delta) > d.largest_step_in_sync) d.largest_step_in_sync = std::llabs(delta);
@@ -66,15 +67,28 @@ void sync_trace::fault_marker(ps_t when, const std::string& target, bool start, 
     row(when, target, "fault", "", start ? "start" : "end", 0, what.c_str());
 }
 
+sync_trace::device_summary& sync_trace::summary(std::uint16_t device) {
+    if (device >= devices_.size()) {
+        devices_.resize(std::max<std::size_t>(device + 1, names_.devices.size()));
+        reported_.resize(devices_.size());
+    }
+    if (!reported_[device]) {
+        reported_[device] = true;
+        ++reported_count_;
+    }
+    return devices_[device];
+}
+
 const sync_trace::device_summary* sync_trace::device(std::uint16_t d) const {
-    auto it = devices_.find(d);
-    return it == devices_.end() ? nullptr : &it->second;
+    return d < reported_.size() && reported_[d] ? &devices_[d] : nullptr;
 }
 
 void sync_trace::print_summary(std::ostream& out) const {
-    if (devices_.empty()) return;
+    if (reported_count_ == 0) return;
     out << "Synchronisation (state now, first STABLE, restarts, largest correction in SYNC/STABLE):\n";
-    for (const auto& [idx, d] : devices_) {
+    for (std::size_t idx = 0; idx < devices_.size(); ++idx) {
+        if (!reported_[idx]) continue;
+        const device_summary& d = devices_[idx];
         out << "  " << std::left << std::setw(12) << names_.devices[idx].name << std::right << std::setw(22)
             << to_string(d.state) << "  ";
         if (d.first_stable >= 0)

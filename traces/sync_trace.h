@@ -9,7 +9,6 @@
 // It also keeps what the run
 // summary prints: when each device first reached STABLE, restarts, worst precision.
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -56,7 +55,15 @@ class sync_trace : public tte::network_observer {
     std::string path_;
     const network_names& names_;
     std::FILE* file_ = nullptr;
-    std::map<std::uint16_t, device_summary> devices_;
+    // The summary of a device that has reported (a state or a clock step), created on its
+    // first report.
+    device_summary& summary(std::uint16_t device);
+    // By device index, `reported_` telling which have reported: every device looks its
+    // summary up at each clock step (each integration cycle), an index rather than a
+    // search through a tree of a large network's thousand nodes.
+    std::vector<device_summary> devices_;
+    std::vector<bool> reported_;
+    std::size_t reported_count_ = 0;
     ps_t worst_precision_ = 0;
     std::uint64_t samples_ = 0;
 };
