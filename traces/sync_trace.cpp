@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <iomanip>
 #include <stdexcept>
@@ -21,6 +22,7 @@ sync_trace::sync_trace(const std::string& path, const network_names& names) : pa
     file_ = std::fopen(path.c_str(), "w");
     if (!file_) throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
     std::fputs("time_ps,device,event,from,to,value_ps,reason\n", file_);
+    pending_.reserve(block_bytes + 256);
 }
 
 sync_trace::~sync_trace() {
@@ -34,8 +36,36 @@ sync_trace::~sync_trace() {
 void sync_trace::row(ps_t when, const std::string& device, const char* event, const char* from, const char* to,
                      long long value, const char* reason) {
     if (!file_) return;
-    std::fprintf(file_, "%lld,%s,%s,%s,%s,%lld,\"%s\"\n", static_cast<long long>(when), device.c_str(), event, from, to,
-                 value, reason);
+    // time_ps,device,event,from,to,value_ps,"reason" — built in a buffer written in blocks:
+    // a large network writes a row per device and integration cycle (over a million per
+    // simulated second at 1024 end systems), and fprintf's format parsing was most of a row's
+    // cost.
+    char number[24];
+    const auto append_number = [&](long long v) {
+        const auto end = std::to_chars(number, number + sizeof number, v).ptr;
+        pending_.append(number, static_cast<std::size_t>(end - number));
+    };
+    append_number(static_cast<long long>(when));
+    pending_ += ',';
+    pending_ += device;
+    pending_ += ',';
+    pending_ += event;
+    pending_ += ',';
+    pending_ += from;
+    pending_ += ',';
+    pending_ += to;
+    pending_ += ',';
+    append_number(value);
+    pending_ += ",\"";
+    pending_ += reason;
+    pending_ += "\"\n";
+    if (pending_.size() >= block_bytes) write_pending();
+}
+
+void sync_trace::write_pending() {
+    if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), file_) != pending_.size())
+        write_failed_ = true;
+    pending_.clear();
 }
 
 void sync_trace::on_sync_state(std::uint16_t device, sync_state from, sync_state to, const char* reason, ps_t when) {
@@ -105,7 +135,8 @@ void sync_trace::print_summary(std::ostream& out) const {
 
 void sync_trace::close() {
     if (!file_) return;
-    const bool failed = std::ferror(file_) != 0;
+    write_pending();
+    const bool failed = write_failed_ || std::ferror(file_) != 0;
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
     if (failed || close_failed) throw std::runtime_error("writing " + path_ + " failed");

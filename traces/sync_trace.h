@@ -52,9 +52,15 @@ class sync_trace : public tte::network_observer {
     void row(ps_t when, const std::string& device, const char* event, const char* from, const char* to,
              long long value, const char* reason);
 
+    void write_pending();
+
     std::string path_;
     const network_names& names_;
     std::FILE* file_ = nullptr;
+    // Rows not yet written, handed to the file in blocks of about block_bytes.
+    static constexpr std::size_t block_bytes = 64 * 1024;
+    std::string pending_;
+    bool write_failed_ = false;
     // The summary of a device that has reported (a state or a clock step), created on its
     // first report.
     device_summary& summary(std::uint16_t device);

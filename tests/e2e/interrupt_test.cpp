@@ -52,6 +52,23 @@ TEST(interrupt, sigterm_too) {
     EXPECT_EQ(ttesim("delays '" + dir + "/node1.pcap'", &out), 0) << out;
 }
 
+// The synchronisation trace keeps its rows in a buffer of its own: an interrupted run still
+// ends it with whole rows, every one of the seven fields.
+TEST(interrupt, the_sync_trace_ends_with_whole_rows) {
+    const std::string dir = scratch_dir("interrupt_sync");
+    EXPECT_EQ(interrupted_run("topologies/sync_medium.yaml", dir, "INT", "1"), 1);
+    const std::string text = read_file(dir + "/sync.csv");
+    ASSERT_TRUE(ends_with_newline(text)) << "sync.csv is cut in the middle of a line";
+    const auto rows = split(text, '\n');
+    // About 1 s of wall time simulates tens of simulated seconds: thousands of clock steps.
+    ASSERT_GT(rows.size(), 10000u);
+    EXPECT_EQ(rows.at(0), "time_ps,device,event,from,to,value_ps,reason");
+    for (std::size_t i = rows.size() - 100; i < rows.size(); ++i) {
+        if (rows[i].empty()) continue;   // after the final newline
+        EXPECT_EQ(split(rows[i], ',').size(), 7u) << "row " << i << ": " << rows[i];
+    }
+}
+
 TEST(interrupt, an_output_directory_that_cannot_be_made_is_an_error_before_the_run) {
     std::string out;
     EXPECT_EQ(ttesim("run topologies/two_node_loop.yaml --out /proc/ttesim-no-such-dir", &out), 1);
