@@ -63,8 +63,8 @@ void sync_trace::row(ps_t when, const std::string& device, const char* event, co
 }
 
 void sync_trace::write_pending() {
-    if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), file_) != pending_.size())
-        write_failed_ = true;
+    // A failed write sets the stream's error flag, which close() reports.
+    if (!pending_.empty()) std::fwrite(pending_.data(), 1, pending_.size(), file_);
     pending_.clear();
 }
 
@@ -136,7 +136,7 @@ void sync_trace::print_summary(std::ostream& out) const {
 void sync_trace::close() {
     if (!file_) return;
     write_pending();
-    const bool failed = write_failed_ || std::ferror(file_) != 0;
+    const bool failed = std::ferror(file_) != 0;
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
     if (failed || close_failed) throw std::runtime_error("writing " + path_ + " failed");

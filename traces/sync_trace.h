@@ -60,7 +60,6 @@ class sync_trace : public tte::network_observer {
     // Rows not yet written, handed to the file in blocks of about block_bytes.
     static constexpr std::size_t block_bytes = 64 * 1024;
     std::string pending_;
-    bool write_failed_ = false;
     // The summary of a device that has reported (a state or a clock step), created on its
     // first report.
     device_summary& summary(std::uint16_t device);

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "tests/support/test_paths.h"
@@ -83,6 +84,20 @@ TEST(sync_trace, the_summary_lists_reporting_devices_in_index_order_and_the_file
               "20,dev1,clock,,,-12,\"one\"\n"
               "30,*,precision,,2,480,\"\"\n"
               "40,dev1-dev6,fault,,start,0,\"link down\"\n");
+}
+
+// Rows wait in the trace's own buffer: a write that fails when it is finally handed to the
+// file (a full disk) is still an error naming the file at close().
+TEST(sync_trace, a_failed_write_is_an_error_naming_the_file) {
+    const network_names names = eight_devices();
+    sync_trace t("/dev/full", names);
+    t.on_clock_step(1, 5, "x", 10);
+    try {
+        t.close();
+        FAIL() << "close() on /dev/full did not throw";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("/dev/full"), std::string::npos) << e.what();
+    }
 }
 
 TEST(sync_trace, no_summary_before_any_report) {
