@@ -29,8 +29,16 @@ ps_t sync_monitor::circular_spread(const std::vector<ps_t>& readings, ps_t cycle
 void sync_monitor::sample() {
     readings_.clear();
     const ps_t now = now_ps();
-    for (tte_device* d : devices_)
-        if (d->powered() && d->role() && is_synchronised(d->role()->state())) readings_.push_back(d->clock().local_at(now));
+    // One cache line per device (its clock, power and synchronised flag), requested a few
+    // devices ahead: a large network's devices have left the caches between two samples, and
+    // one miss after the other was most of a sample's time.
+    constexpr std::size_t ahead = 8;
+    const std::size_t n = devices_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i + ahead < n) __builtin_prefetch(&devices_[i + ahead]->clock());
+        const tte_device* d = devices_[i];
+        if (d->powered() && d->synchronised()) readings_.push_back(d->clock().local_at(now));
+    }
     if (readings_.size() >= 2) trace_.precision_sample(now, circular_spread(readings_, cycle_), readings_.size());
     next_trigger(to_sc(interval_));
 }

@@ -72,7 +72,10 @@ void tte_device::power_on() {
     powered_ = true;
     // A restart: the role of the life that ended keeps its state; the new life's role starts
     // from INIT like at the first power-on (its old timers are void with the old epoch).
-    if (lived_ && make_role_) role_ = make_role_(sync_, *this, sm_bit_);
+    if (lived_ && make_role_) {
+        role_ = make_role_(sync_, *this, sm_bit_);
+        synchronised_ = is_synchronised(role_->state());
+    }
     lived_ = true;
     for (auto& p : ports_) p->restart();
     if (walk_.every > 0) at_local(clock_.local_now() + walk_.every, drift_step, 0);
@@ -397,6 +400,7 @@ void tte_device::tell_clock_listeners() {
 }
 
 void tte_device::state_changed(sync_state from, sync_state to, const char* reason) {
+    synchronised_ = is_synchronised(to);
     if (observer_) observer_->on_sync_state(index_, from, to, reason, now_ps());
     on_sync_state(from, to);
 }

@@ -101,6 +101,10 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint16_t index() const { return index_; }
     const local_clock& clock() const { return clock_; }
     const sync_role* role() const { return role_.get(); }
+    // The role is in SYNC or STABLE (kept at every state change: a precision monitor asks
+    // every device several times per integration cycle, and this flag shares the clock's
+    // cache line, where the role's state is a line of its own).
+    bool synchronised() const { return synchronised_; }
     ps_t power_on_time() const { return power_on_at_; }
     // Process activations of this device and its ports (kernel cost accounting).
     std::uint64_t activations() const;
@@ -190,6 +194,7 @@ class tte_device : public sc_core::sc_module, public frame_receiver, private syn
     std::uint16_t index_;
     bool end_system_;
     bool powered_ = false;
+    bool synchronised_ = false;   // role_ in SYNC or STABLE (synchronised())
     frame_pool& pool_;
     std::vector<std::unique_ptr<egress_port>> ports_;
     std::vector<pending> slots_;

@@ -247,6 +247,30 @@ TEST(faults, a_restarted_sm_sends_nothing_while_off_and_integrates_again_from_po
     EXPECT_NE(csv.find("80300000000,sm3,fault,,end,0,\"sm3 restart\"\n"), std::string::npos);
     EXPECT_NE(csv.find("80300000000,sm3,state,INIT,INTEGRATE,0,\"power-on\"\n"), std::string::npos);
     EXPECT_EQ(sim.sync()->device(sm3)->state, sync_state::stable);
+    // The precision monitor counts the devices in SYNC/STABLE that are powered: all seven
+    // (5 SMs, 2 CMs) once the cluster is up, six while sm3 is off (its last life's role
+    // stays STABLE but it is not powered) and until its new life reaches SYNC, seven again
+    // at the end.
+    int before = 0, during = 0;
+    std::string last_count;
+    for (const auto& line : test::split(csv, '\n')) {
+        const auto f = test::split(line, ',');
+        if (f.size() < 5 || f[2] != "precision") continue;
+        const ps_t at = std::stoll(f[0]);
+        if (at >= 10 * ms && at < 50'300 * us) {
+            EXPECT_EQ(f[4], "7") << line;
+            ++before;
+        } else if (at >= 50'300 * us && at <= 80'300 * us) {
+            EXPECT_EQ(f[4], "6") << line;
+            ++during;
+        }
+        last_count = f[4];
+    }
+    // Samples every 125 us (8 per 1 ms cycle) from 0: 10.000 .. 50.250 ms are 323, 50.375 ..
+    // 80.250 ms are 240.
+    EXPECT_EQ(before, 323);
+    EXPECT_EQ(during, 240);
+    EXPECT_EQ(last_count, "7");
     // drops.csv names the fault of every one of them.
     const auto lines = test::split(test::read_file(dir + "/drops.csv"), '\n');
     int named = 0;
