@@ -6,8 +6,9 @@
 // precision (device "*": value = largest difference between the local clocks of the
 // devices in SYNC/STABLE at that instant, to = their count), or fault (a scripted fault
 // starts or ends: device = its device or link "a-b", to = start|end, reason = the fault).
-// It also keeps what the run
-// summary prints: when each device first reached STABLE, restarts, worst precision.
+// It also keeps what the run summary prints: when each device first reached STABLE,
+// restarts, worst precision. Rows are kept in a buffer and written in blocks of 64 KiB;
+// close() (or the destructor) writes the rest and reports a failed write.
 #include <cstdio>
 #include <memory>
 #include <ostream>
@@ -53,6 +54,9 @@ class sync_trace : public tte::network_observer {
              long long value, const char* reason);
 
     void write_pending();
+    // The summary of a device that has reported (a state or a clock step), created on its
+    // first report.
+    device_summary& summary(std::uint16_t device);
 
     std::string path_;
     const network_names& names_;
@@ -60,9 +64,6 @@ class sync_trace : public tte::network_observer {
     // Rows not yet written, handed to the file in blocks of about block_bytes.
     static constexpr std::size_t block_bytes = 64 * 1024;
     std::string pending_;
-    // The summary of a device that has reported (a state or a clock step), created on its
-    // first report.
-    device_summary& summary(std::uint16_t device);
     // By device index, `reported_` telling which have reported: every device looks its
     // summary up at each clock step (each integration cycle), an index rather than a
     // search through a tree of a large network's thousand nodes.
