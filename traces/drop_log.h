@@ -14,7 +14,7 @@
 
 namespace tte::traces {
 
-class drop_log : public tte::network_observer {
+class drop_log final : public tte::network_observer {
   public:
     // Throws std::runtime_error naming the file if it cannot be created.
     drop_log(const std::string& path, const network_names& names);

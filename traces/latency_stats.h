@@ -52,7 +52,7 @@ struct flow_stats {
     unsigned __int128 sum_squared_offsets = 0;
 };
 
-class latency_stats : public tte::network_observer {
+class latency_stats final : public tte::network_observer {
   public:
     explicit latency_stats(const network_names& names);
 

@@ -41,7 +41,7 @@ struct pcap_dumper;
 
 namespace tte::traces {
 
-class pcap_capture : public tte::network_observer {
+class pcap_capture final : public tte::network_observer {
   public:
     // Captures port `port` of device `device` (indices as in `names`), or every port of the
     // device when `port` is empty. Throws std::invalid_argument for an unknown device/port or

@@ -19,7 +19,7 @@
 
 namespace tte::traces {
 
-class sync_trace : public tte::network_observer {
+class sync_trace final : public tte::network_observer {
   public:
     // `path` empty: no file, statistics only. Throws std::runtime_error naming the file.
     sync_trace(const std::string& path, const network_names& names);

@@ -406,14 +406,14 @@ std::vector<tte_device*> network_top::devices() const {
 
 network_top::~network_top() = default;
 
-void network_top::attach(network_observer* o) {
-    global_observers_.push_back(o);
+void network_top::attach_hooks(network_observer* o, std::uint32_t hooks) {
+    global_observers_.push_back({o, hooks});
     connect_observers();
 }
 
-void network_top::attach(network_observer* o, std::uint16_t device) {
+void network_top::attach_hooks(network_observer* o, std::uint32_t hooks, std::uint16_t device) {
     device_observers_.resize(devices_.size());
-    device_observers_.at(device).push_back(o);
+    device_observers_.at(device).push_back({o, hooks});
     connect_observers();
 }
 
@@ -424,12 +424,12 @@ void network_top::connect_observers() {
     hubs_.assign(devices_.size(), observer_hub{});
     std::vector<network_observer*> target(devices_.size(), nullptr);
     for (std::size_t d = 0; d < devices_.size(); ++d) {
-        std::vector<network_observer*> all = global_observers_;
+        std::vector<attached> all = global_observers_;
         all.insert(all.end(), device_observers_[d].begin(), device_observers_[d].end());
         if (all.size() == 1) {
-            target[d] = all.front();
+            target[d] = all.front().observer;
         } else if (all.size() > 1) {
-            for (network_observer* o : all) hubs_[d].add(o);
+            for (const attached& a : all) hubs_[d].add(a.observer, a.hooks);
             target[d] = &hubs_[d];
         }
         devices_[d]->set_observer(target[d]);

@@ -28,8 +28,18 @@ class network_top : public sc_core::sc_module {
     // to o; attach(o, device) only what happens at that device (its ports and the drops of
     // its outgoing links), so that one capture per device costs each frame a look at the
     // captures of the devices it passes, not at all of them.
-    void attach(network_observer* o);
-    void attach(network_observer* o, std::uint16_t device);
+    // A device's hub calls each observer only for the hooks its class implements
+    // (hooks_of<T>(): every hook unless T is final).
+    template <class T>
+    void attach(T* o) {
+        attach_hooks(o, hooks_of<T>());
+    }
+    template <class T>
+    void attach(T* o, std::uint16_t device) {
+        attach_hooks(o, hooks_of<T>(), device);
+    }
+    void attach_hooks(network_observer* o, std::uint32_t hooks);
+    void attach_hooks(network_observer* o, std::uint32_t hooks, std::uint16_t device);
     const network_names& names() const { return names_; }
     tte_device& device(std::size_t i) { return *devices_[i]; }
     std::size_t device_count() const { return devices_.size(); }
@@ -74,8 +84,12 @@ class network_top : public sc_core::sc_module {
     std::vector<std::unique_ptr<random_stream>> fault_rngs_;   // seeded corruption, per link direction
     void build_faults(const scenario& s);
     void connect_observers();
-    std::vector<network_observer*> global_observers_;
-    std::vector<std::vector<network_observer*>> device_observers_;   // attach(o, device), per device
+    struct attached {
+        network_observer* observer;
+        std::uint32_t hooks;   // hook:: bits
+    };
+    std::vector<attached> global_observers_;
+    std::vector<std::vector<attached>> device_observers_;   // attach(o, device), per device
     std::vector<observer_hub> hubs_;                                 // per device: global + its own
     network_names names_;
     sync_params sync_;

@@ -4,6 +4,7 @@
 // pointer test per hook.
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ttethernet/core/frame.h"
@@ -53,26 +54,105 @@ class network_observer {
     virtual void on_clock_step(std::uint16_t device, ps_t delta, const char* why, ps_t when) {}
 };
 
-// Fans every hook out to several observers.
+// The hooks of network_observer as bits, for observer_hub::add.
+namespace hook {
+constexpr std::uint32_t transmit = 1u << 0, abort = 1u << 1, receive = 1u << 2, drop = 1u << 3, corrupt = 1u << 4,
+                        deliver = 1u << 5, sync_state = 1u << 6, clock_step = 1u << 7;
+constexpr std::uint32_t all = (1u << 8) - 1;
+} // namespace hook
+
+namespace detail {
+// True when a pointer to member names network_observer's own function, i.e. the class it was
+// taken from inherits that hook without overriding it.
+template <class C, class R, class... A>
+constexpr bool inherited_hook(R (C::*)(A...)) {
+    return std::is_same_v<C, network_observer>;
+}
+} // namespace detail
+
+// The hooks that observer class T implements, found at compile time: `&T::on_receive` names
+// network_observer::on_receive where T (and every class between) does not override it. Every
+// hook for a class that is not final: an object of a class derived from it could override more.
+template <class T>
+constexpr std::uint32_t hooks_of() {
+    static_assert(std::is_base_of_v<network_observer, T>);
+    if constexpr (!std::is_final_v<T>) {
+        return hook::all;
+    } else {
+        std::uint32_t h = 0;
+        if (!detail::inherited_hook(&T::on_transmit)) h |= hook::transmit;
+        if (!detail::inherited_hook(&T::on_abort)) h |= hook::abort;
+        if (!detail::inherited_hook(&T::on_receive)) h |= hook::receive;
+        if (!detail::inherited_hook(&T::on_drop)) h |= hook::drop;
+        if (!detail::inherited_hook(&T::on_corrupt)) h |= hook::corrupt;
+        if (!detail::inherited_hook(&T::on_deliver)) h |= hook::deliver;
+        if (!detail::inherited_hook(&T::on_sync_state)) h |= hook::sync_state;
+        if (!detail::inherited_hook(&T::on_clock_step)) h |= hook::clock_step;
+        return h;
+    }
+}
+
+// Fans every hook out to the observers that implement it, in the order they were added. Why
+// per hook: a run's reports (latency statistics, drop log, sync trace) implement a few hooks
+// each, and calling the others' empty defaults cost every frame-hop several indirect calls
+// (a reception, which none of them records, three). One list with each observer's hooks
+// beside it, and their union in the hub: a hub is two cache lines whatever the hook (a list
+// per hook, tried first, spread each device's hub over more lines than the calls it saved).
 class observer_hub final : public network_observer {
   public:
-    void add(network_observer* o) { list_.push_back(o); }
-    bool empty() const { return list_.empty(); }
-    void on_transmit(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_transmit(at, f, a, b); }
-    void on_abort(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_abort(at, f, a, b); }
-    void on_receive(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_receive(at, f, a, b); }
-    void on_drop(port_id at, const frame& f, drop_reason r, ps_t t) override { for (auto* o : list_) o->on_drop(at, f, r, t); }
-    void on_corrupt(port_id at, const frame& f, ps_t a, ps_t b) override { for (auto* o : list_) o->on_corrupt(at, f, a, b); }
-    void on_deliver(std::uint16_t d, const frame& f, ps_t t) override { for (auto* o : list_) o->on_deliver(d, f, t); }
+    // `hooks`: which of o's hooks to call (hooks_of<T>() for its class; default every one).
+    void add(network_observer* o, std::uint32_t hooks = hook::all) {
+        list_.push_back({o, hooks});
+        hooks_ |= hooks;
+    }
+    void on_transmit(port_id at, const frame& f, ps_t a, ps_t b) override {
+        if (hooks_ & hook::transmit)
+            for (const entry& e : list_)
+                if (e.hooks & hook::transmit) e.observer->on_transmit(at, f, a, b);
+    }
+    void on_abort(port_id at, const frame& f, ps_t a, ps_t b) override {
+        if (hooks_ & hook::abort)
+            for (const entry& e : list_)
+                if (e.hooks & hook::abort) e.observer->on_abort(at, f, a, b);
+    }
+    void on_receive(port_id at, const frame& f, ps_t a, ps_t b) override {
+        if (hooks_ & hook::receive)
+            for (const entry& e : list_)
+                if (e.hooks & hook::receive) e.observer->on_receive(at, f, a, b);
+    }
+    void on_drop(port_id at, const frame& f, drop_reason r, ps_t t) override {
+        if (hooks_ & hook::drop)
+            for (const entry& e : list_)
+                if (e.hooks & hook::drop) e.observer->on_drop(at, f, r, t);
+    }
+    void on_corrupt(port_id at, const frame& f, ps_t a, ps_t b) override {
+        if (hooks_ & hook::corrupt)
+            for (const entry& e : list_)
+                if (e.hooks & hook::corrupt) e.observer->on_corrupt(at, f, a, b);
+    }
+    void on_deliver(std::uint16_t d, const frame& f, ps_t t) override {
+        if (hooks_ & hook::deliver)
+            for (const entry& e : list_)
+                if (e.hooks & hook::deliver) e.observer->on_deliver(d, f, t);
+    }
     void on_sync_state(std::uint16_t d, sync_state a, sync_state b, const char* why, ps_t t) override {
-        for (auto* o : list_) o->on_sync_state(d, a, b, why, t);
+        if (hooks_ & hook::sync_state)
+            for (const entry& e : list_)
+                if (e.hooks & hook::sync_state) e.observer->on_sync_state(d, a, b, why, t);
     }
     void on_clock_step(std::uint16_t d, ps_t delta, const char* why, ps_t t) override {
-        for (auto* o : list_) o->on_clock_step(d, delta, why, t);
+        if (hooks_ & hook::clock_step)
+            for (const entry& e : list_)
+                if (e.hooks & hook::clock_step) e.observer->on_clock_step(d, delta, why, t);
     }
 
   private:
-    std::vector<network_observer*> list_;
+    struct entry {
+        network_observer* observer;
+        std::uint32_t hooks;
+    };
+    std::vector<entry> list_;
+    std::uint32_t hooks_ = 0;   // the union of the entries' hooks
 };
 
 // Names of devices and ports, so observers can label what they record.

@@ -10,6 +10,10 @@
 #include "cosim/scenario/loader.h"
 #include "tests/support/bench.h"
 #include "tests/support/test_paths.h"
+#include "traces/drop_log.h"
+#include "traces/latency_stats.h"
+#include "traces/pcap_writer.h"
+#include "traces/sync_trace.h"
 
 namespace tte::test {
 namespace {
@@ -65,6 +69,36 @@ TEST(observers, a_device_scoped_observer_sees_only_its_device) {
     for (const auto& t : b.rec.transmits) of_switch += t.at.device == s;
     EXPECT_EQ(at_switch.transmits.size(), of_switch);
     EXPECT_EQ(b.top().frame_hops(), b.rec.transmits.size());
+}
+
+// The reports are final classes, so that a device's hub calls each only for the hooks it
+// implements (hooks_of); a hook a report adds is found by the same rule.
+TEST(observers, the_reports_are_called_for_the_hooks_they_implement) {
+    static_assert(hooks_of<traces::latency_stats>() == (hook::transmit | hook::abort | hook::drop | hook::deliver));
+    static_assert(hooks_of<traces::drop_log>() == (hook::drop | hook::abort));
+    static_assert(hooks_of<traces::sync_trace>() == (hook::sync_state | hook::clock_step));
+    static_assert(hooks_of<traces::pcap_capture>() ==
+                  (hook::transmit | hook::abort | hook::receive | hook::corrupt | hook::drop | hook::deliver));
+    SUCCEED();
+}
+
+// Through attach(): an observer of a final class that implements receptions only, beside the
+// recorder (so the device's hook goes through a hub), sees every reception the recorder sees.
+struct receptions_only final : network_observer {
+    std::size_t count = 0;
+    void on_receive(port_id, const frame&, ps_t, ps_t) override { ++count; }
+};
+
+TEST(observers, an_observer_attached_for_its_hooks_still_sees_every_one_of_them) {
+    bench b(line);
+    receptions_only r;
+    b.top().attach(&r);
+    b.run();
+    // Every frame-hop of the first test ends in a reception within the 20 ms but the last BE
+    // frame's second hop: it leaves the switch at 19.880 ms and its last bit arrives 122.08 us
+    // later, after the end.
+    EXPECT_EQ(b.rec.transmits.size(), 2u * (20 + 40 + 80));
+    EXPECT_EQ(r.count, 2u * (20 + 40 + 80) - 1);
 }
 
 // A capture's reorder horizon is the longest frame's wire time on the slowest port it
