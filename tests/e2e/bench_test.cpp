@@ -139,8 +139,10 @@ TEST(bench, repeat_reports_the_fastest_of_every_sample) {
 
 // Without --repeat, a case whose first run is shorter than 0.1 s wall runs 10 times instead of
 // 3 (a few tens of milliseconds move too much with the machine's load for three samples).
-// Whether star.yaml's 10 s is that short depends on the build (sanitizers): the rule is
-// checked against the first sample each run recorded.
+// Whether star.yaml's 10 s is that short depends on the build (sanitizers) and the machine's
+// load: the rule is checked against the samples recorded. Any of the first three under the
+// limit extends the runs to ten (a loaded machine can make the first run long and the second
+// short).
 TEST(bench, short_runs_without_repeat_get_ten_samples) {
     const std::string dir = scratch_dir("bench_short");
     std::string out;
@@ -151,8 +153,14 @@ TEST(bench, short_runs_without_repeat_get_ten_samples) {
     EXPECT_EQ(j["short_run_repeats"].as<int>(), 10);
     ASSERT_EQ(j["runs"].size(), 1u);
     const YAML::Node walls = j["runs"][0]["wall_s_samples"];
-    const bool short_run = walls[0].as<double>() < j["short_run_wall_s"].as<double>();
-    EXPECT_EQ(walls.size(), short_run ? 10u : 3u) << "first run " << walls[0].as<double>() << " s wall";
+    ASSERT_GE(walls.size(), 3u);
+    bool short_run = false;
+    std::string first_three;
+    for (std::size_t k = 0; k < 3; ++k) {
+        short_run = short_run || walls[k].as<double>() < j["short_run_wall_s"].as<double>();
+        first_three += " " + walls[k].as<std::string>();
+    }
+    EXPECT_EQ(walls.size(), short_run ? 10u : 3u) << "first runs" << first_three << " s wall";
     EXPECT_EQ(j["runs"][0]["cpu_s_samples"].size(), walls.size());
 }
 
