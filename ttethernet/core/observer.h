@@ -106,44 +106,28 @@ class observer_hub final : public network_observer {
         hooks_ |= hooks;
     }
     void on_transmit(port_id at, const frame& f, ps_t a, ps_t b) override {
-        if (hooks_ & hook::transmit)
-            for (const entry& e : list_)
-                if (e.hooks & hook::transmit) e.observer->on_transmit(at, f, a, b);
+        each(hook::transmit, [&](network_observer* o) { o->on_transmit(at, f, a, b); });
     }
     void on_abort(port_id at, const frame& f, ps_t a, ps_t b) override {
-        if (hooks_ & hook::abort)
-            for (const entry& e : list_)
-                if (e.hooks & hook::abort) e.observer->on_abort(at, f, a, b);
+        each(hook::abort, [&](network_observer* o) { o->on_abort(at, f, a, b); });
     }
     void on_receive(port_id at, const frame& f, ps_t a, ps_t b) override {
-        if (hooks_ & hook::receive)
-            for (const entry& e : list_)
-                if (e.hooks & hook::receive) e.observer->on_receive(at, f, a, b);
+        each(hook::receive, [&](network_observer* o) { o->on_receive(at, f, a, b); });
     }
     void on_drop(port_id at, const frame& f, drop_reason r, ps_t t) override {
-        if (hooks_ & hook::drop)
-            for (const entry& e : list_)
-                if (e.hooks & hook::drop) e.observer->on_drop(at, f, r, t);
+        each(hook::drop, [&](network_observer* o) { o->on_drop(at, f, r, t); });
     }
     void on_corrupt(port_id at, const frame& f, ps_t a, ps_t b) override {
-        if (hooks_ & hook::corrupt)
-            for (const entry& e : list_)
-                if (e.hooks & hook::corrupt) e.observer->on_corrupt(at, f, a, b);
+        each(hook::corrupt, [&](network_observer* o) { o->on_corrupt(at, f, a, b); });
     }
     void on_deliver(std::uint16_t d, const frame& f, ps_t t) override {
-        if (hooks_ & hook::deliver)
-            for (const entry& e : list_)
-                if (e.hooks & hook::deliver) e.observer->on_deliver(d, f, t);
+        each(hook::deliver, [&](network_observer* o) { o->on_deliver(d, f, t); });
     }
     void on_sync_state(std::uint16_t d, sync_state a, sync_state b, const char* why, ps_t t) override {
-        if (hooks_ & hook::sync_state)
-            for (const entry& e : list_)
-                if (e.hooks & hook::sync_state) e.observer->on_sync_state(d, a, b, why, t);
+        each(hook::sync_state, [&](network_observer* o) { o->on_sync_state(d, a, b, why, t); });
     }
     void on_clock_step(std::uint16_t d, ps_t delta, const char* why, ps_t t) override {
-        if (hooks_ & hook::clock_step)
-            for (const entry& e : list_)
-                if (e.hooks & hook::clock_step) e.observer->on_clock_step(d, delta, why, t);
+        each(hook::clock_step, [&](network_observer* o) { o->on_clock_step(d, delta, why, t); });
     }
 
   private:
@@ -151,6 +135,13 @@ class observer_hub final : public network_observer {
         network_observer* observer;
         std::uint32_t hooks;
     };
+    // `call` for every observer that implements hook `h`, in the order they were added.
+    template <class F>
+    void each(std::uint32_t h, F&& call) const {
+        if (hooks_ & h)
+            for (const entry& e : list_)
+                if (e.hooks & h) call(e.observer);
+    }
     std::vector<entry> list_;
     std::uint32_t hooks_ = 0;   // the union of the entries' hooks
 };
