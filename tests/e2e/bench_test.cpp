@@ -137,12 +137,11 @@ TEST(bench, repeat_reports_the_fastest_of_every_sample) {
     }
 }
 
-// Without --repeat, a case whose first run is shorter than 0.1 s wall runs 10 times instead of
-// 3 (a few tens of milliseconds move too much with the machine's load for three samples).
-// Whether star.yaml's 10 s is that short depends on the build (sanitizers) and the machine's
-// load: the rule is checked against the samples recorded. Any of the first three under the
-// limit extends the runs to ten (a loaded machine can make the first run long and the second
-// short).
+// Without --repeat, a case with a run shorter than 0.1 s wall among its first three runs 10
+// times instead of 3 (a few tens of milliseconds move too much with the machine's load for
+// three samples). Whether star.yaml's 10 s is that short depends on the build (sanitizers)
+// and the machine's load (the first run can be long and the second short): the rule is
+// checked against the samples recorded.
 TEST(bench, short_runs_without_repeat_get_ten_samples) {
     const std::string dir = scratch_dir("bench_short");
     std::string out;
